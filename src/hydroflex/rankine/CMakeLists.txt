@@ -1,7 +1,7 @@
 # rankine module: time-domain 3-D Rankine panel method (panels, influence integrals, boundary
 # problem, free-surface time marching, radiation). Depends on: core, waves (geometry later).
 hydroflex_add_sources(panel.cpp panel_integrals.cpp symmetry.cpp hemisphere_mesh.cpp dense_lu.cpp
-                      boundary_problem.cpp rigid_modes.cpp free_surface_filter.cpp
+                      boundary_problem.cpp surface_basis.cpp rigid_modes.cpp free_surface_filter.cpp
                       free_surface_marcher.cpp radiation_solver.cpp hemisphere_radiation.cpp)
 hydroflex_add_test(panel_integrals_test LABELS unit rankine)
 hydroflex_add_test(boundary_problem_test LABELS unit rankine)

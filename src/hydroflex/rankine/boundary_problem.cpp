@@ -4,7 +4,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
+#include <string>
 
 #include "hydroflex/core/error.hpp"
 
@@ -42,51 +44,109 @@ InfluenceMatrices assemble_influence_matrices(const std::vector<Panel>& panels, 
   return m;
 }
 
+namespace {
+
+SurfaceBasis make_basis(const std::vector<Panel>& panels, BasisKind kind,
+                        const std::optional<GridTopology>& grid, const Symmetry& symmetry, const char* part) {
+  if (kind == BasisKind::constant || panels.empty()) return SurfaceBasis::constant(panels);
+  if (!grid) {
+    throw core::InputError("", 0, "panels.basis",
+                           std::string("B-splines need the structured grid layout of the ") + part);
+  }
+  return SurfaceBasis::bspline(panels, *grid, symmetry);
+}
+
+}  // namespace
+
 BoundaryProblem::BoundaryProblem(std::vector<Panel> body, std::vector<Panel> free_surface, Symmetry symmetry,
                                  BoundaryProblemOptions options)
-    : body_(std::move(body)), free_surface_(std::move(free_surface)), symmetry_(symmetry), options_(options) {
+    : body_(std::move(body)),
+      free_surface_(std::move(free_surface)),
+      symmetry_(symmetry),
+      options_(std::move(options)) {
   const auto start = std::chrono::steady_clock::now();
+  body_basis_ = make_basis(body_, options_.basis, options_.body_grid, symmetry_, "body");
+  free_surface_basis_ =
+      make_basis(free_surface_, options_.basis, options_.free_surface_grid, symmetry_, "free surface");
+  free_surface_collocation_ = free_surface_basis_.collocation();
   const Eigen::Index nb = num_body();
   const Eigen::Index nf = num_free_surface();
   const Eigen::Index n = nb + nf;
+  const Eigen::Index np = options_.body_normal_patterns.cols();
+  if (np > 0) {
+    HYDROFLEX_VERIFY(options_.body_normal_patterns.rows() == nb,
+                     "body normal patterns of " << options_.body_normal_patterns.rows() << " rows");
+  }
   const auto images = symmetry_.images();
-  auto collocation = [&](Eigen::Index i) -> const Vec3& {
-    return i < nb ? body_[static_cast<std::size_t>(i)].centroid
-                  : free_surface_[static_cast<std::size_t>(i - nb)].centroid;
-  };
-  MatrixX lhs(n, n);
-  if (options_.body_normal_data) body_source_.resize(n, nb);
-  body_fs_dipole_.resize(nb, nf);
+  // Transposed assembly: column i of `lhs_t` is row i of the matrix (collocation point i), so that
+  // each thread fills whole contiguous columns; one in-place transpose at the end.
+  MatrixX lhs_t = MatrixX::Zero(n, n);
+  MatrixX body_source_t;
+  if (options_.body_normal_data) body_source_t = MatrixX::Zero(nb, n);
+  pattern_source_ = MatrixX::Zero(n, np);
+  body_fs_dipole_ = MatrixX::Zero(nb, nf);
+  const Eigen::SparseMatrix<double>& body_collocation = body_basis_.collocation();
   double max_fs_fs_dipole = 0.0;
-  // Columns are independent: each thread fills whole (contiguous) columns.
-#pragma omp parallel for schedule(dynamic, 8) reduction(max : max_fs_fs_dipole)
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const bool body_column = j < nb;
-    const Panel& panel =
-        body_column ? body_[static_cast<std::size_t>(j)] : free_surface_[static_cast<std::size_t>(j - nb)];
+#pragma omp parallel reduction(max : max_fs_fs_dipole)
+  {
+    std::vector<CoefficientInfluence> influences;
+    VectorX pattern_row(np);
+#pragma omp for schedule(dynamic, 4)
     for (Eigen::Index i = 0; i < n; ++i) {
-      const auto inf = panel_influence(panel, collocation(i), images, options_.integrals);
-      if (body_column) {
-        lhs(i, j) = inf.dipole + (i == j ? 2.0 * kPi : 0.0);
-        if (options_.body_normal_data) body_source_(i, j) = inf.source;
-      } else {
-        lhs(i, j) = -inf.source;
-        if (i < nb) {
-          body_fs_dipole_(i, j - nb) = inf.dipole;
-        } else {
-          max_fs_fs_dipole = std::max(max_fs_fs_dipole, std::abs(inf.dipole));
+      const bool body_row = i < nb;
+      const Vec3& x = body_row ? body_[static_cast<std::size_t>(i)].centroid
+                               : free_surface_[static_cast<std::size_t>(i - nb)].centroid;
+      pattern_row.setZero();
+      for (std::size_t p = 0; p < body_.size(); ++p) {
+        body_basis_.panel_influences(p, x, images, options_.integrals, influences);
+        for (const auto& c : influences) {
+          lhs_t(c.coefficient, i) += c.dipole;
+          if (options_.body_normal_data) body_source_t(c.coefficient, i) += c.source;
+          if (np > 0) pattern_row += c.source * options_.body_normal_patterns.row(c.coefficient).transpose();
         }
       }
+      for (std::size_t p = 0; p < free_surface_.size(); ++p) {
+        free_surface_basis_.panel_influences(p, x, images, options_.integrals, influences);
+        for (const auto& c : influences) {
+          lhs_t(nb + c.coefficient, i) -= c.source;
+          if (body_row) {
+            body_fs_dipole_(i, c.coefficient) += c.dipole;
+          } else {
+            max_fs_fs_dipole = std::max(max_fs_fs_dipole, std::abs(c.dipole));
+          }
+        }
+      }
+      if (np > 0) pattern_source_.row(i) = pattern_row.transpose();
     }
+  }
+  // 2π B_j(x_i) on the body rows (the free-surface rows' 2π term multiplies known data).
+  for (Eigen::Index k = 0; k < body_collocation.outerSize(); ++k) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(body_collocation, k); it; ++it)
+      lhs_t(it.col(), it.row()) += 2.0 * kPi * it.value();
   }
   // The free-surface rows of the dipole block are dropped: valid only for a flat z = 0 sheet.
   HYDROFLEX_VERIFY(max_fs_fs_dipole < 1e-10,
                    "free-surface panels must lie in z = 0 (dipole " << max_fs_fs_dipole << ")");
+  lhs_t.transposeInPlace();
+  if (options_.body_normal_data) body_source_ = body_source_t.transpose();
   const auto assembled = std::chrono::steady_clock::now();
-  lu_ = DenseLu(std::move(lhs));
+  lu_ = DenseLu(std::move(lhs_t));
   const auto factorised = std::chrono::steady_clock::now();
   assembly_seconds_ = std::chrono::duration<double>(assembled - start).count();
   factorisation_seconds_ = std::chrono::duration<double>(factorised - assembled).count();
+}
+
+VectorX BoundaryProblem::solve_rhs(VectorX rhs, const VectorX& free_surface_potential) const {
+  const Eigen::Index nb = num_body();
+  const Eigen::Index nf = num_free_surface();
+  if (free_surface_potential.size() > 0) {
+    HYDROFLEX_VERIFY(free_surface_potential.size() == nf,
+                     "free-surface data of size " << free_surface_potential.size());
+    rhs.head(nb).noalias() -= body_fs_dipole_ * free_surface_potential;
+    rhs.tail(nf) -= 2.0 * kPi * (free_surface_collocation_ * free_surface_potential);
+  }
+  lu_.solve_in_place(rhs);
+  return rhs;
 }
 
 BoundarySolution BoundaryProblem::solve(const VectorX& body_normal_derivative,
@@ -100,36 +160,50 @@ BoundarySolution BoundaryProblem::solve(const VectorX& body_normal_derivative,
     HYDROFLEX_VERIFY(options_.body_normal_data, "BoundaryProblem built without body_normal_data");
     rhs.noalias() += body_source_ * body_normal_derivative;
   }
-  if (free_surface_potential.size() > 0) {
-    HYDROFLEX_VERIFY(free_surface_potential.size() == nf,
-                     "free-surface data of size " << free_surface_potential.size());
-    rhs.head(nb).noalias() -= body_fs_dipole_ * free_surface_potential;
-    rhs.tail(nf) -= 2.0 * kPi * free_surface_potential;
-  }
-  lu_.solve_in_place(rhs);
-  return {rhs.head(nb), rhs.tail(nf)};
+  const VectorX x = solve_rhs(std::move(rhs), free_surface_potential);
+  return {x.head(nb), x.tail(nf)};
+}
+
+BoundarySolution BoundaryProblem::solve_patterns(const VectorX& pattern_amplitudes,
+                                                 const VectorX& free_surface_potential) const {
+  const Eigen::Index nb = num_body();
+  const Eigen::Index nf = num_free_surface();
+  HYDROFLEX_VERIFY(pattern_amplitudes.size() == pattern_source_.cols(),
+                   pattern_amplitudes.size()
+                       << " pattern amplitudes for " << pattern_source_.cols() << " patterns");
+  VectorX rhs = pattern_source_ * pattern_amplitudes;
+  const VectorX x = solve_rhs(std::move(rhs), free_surface_potential);
+  return {x.head(nb), x.tail(nf)};
 }
 
 MatrixX BoundaryProblem::dirichlet_to_neumann_matrix() const {
   const Eigen::Index nb = num_body();
   const Eigen::Index nf = num_free_surface();
-  MatrixX rhs(nb + nf, nf);
-  rhs.topRows(nb) = -body_fs_dipole_;
-  rhs.bottomRows(nf) = -2.0 * kPi * MatrixX::Identity(nf, nf);
-  lu_.solve_in_place(rhs);
-  return rhs.bottomRows(nf);
+  MatrixX result(nf, nf);
+  // In column blocks: the work space is (N × block), not N × N_f.
+  const Eigen::Index block = std::max<Eigen::Index>(1, options_.dirichlet_to_neumann_block);
+  const MatrixX collocation = MatrixX(free_surface_collocation_);
+  for (Eigen::Index j0 = 0; j0 < nf; j0 += block) {
+    const Eigen::Index m = std::min(block, nf - j0);
+    MatrixX rhs(nb + nf, m);
+    rhs.topRows(nb) = -body_fs_dipole_.middleCols(j0, m);
+    rhs.bottomRows(nf) = -2.0 * kPi * collocation.middleCols(j0, m);
+    lu_.solve_in_place(rhs);
+    result.middleCols(j0, m) = rhs.bottomRows(nf);
+  }
+  return result;
 }
 
 VectorX BoundaryProblem::adjoint_body_functional(const VectorX& body_weights) const {
   const Eigen::Index nb = num_body();
   const Eigen::Index nf = num_free_surface();
   HYDROFLEX_VERIFY(body_weights.size() == nb, "body weights of size " << body_weights.size());
-  // w·ψ_b = wᵀ E_b A⁻¹ (−F ψ_f) with F = [D_bf; 2π I]  ⇒  u = −Fᵀ A⁻ᵀ E_bᵀ w.
+  // w·ψ_b = wᵀ E_b A⁻¹ (−F ψ_f) with F = [D_bf; 2π C_f]  ⇒  u = −Fᵀ A⁻ᵀ E_bᵀ w.
   VectorX y = VectorX::Zero(nb + nf);
   y.head(nb) = body_weights;
   lu_.solve_in_place(y, /*transpose=*/true);
   VectorX u = -(body_fs_dipole_.transpose() * y.head(nb));
-  u -= 2.0 * kPi * y.tail(nf);
+  u -= 2.0 * kPi * (free_surface_collocation_.transpose() * y.tail(nf));
   return u;
 }
 
@@ -138,18 +212,21 @@ double BoundaryProblem::potential_at(const Vec3& point, const VectorX& body_pote
                                      const VectorX& free_surface_potential,
                                      const VectorX& free_surface_normal) const {
   const auto images = symmetry_.images();
+  std::vector<CoefficientInfluence> influences;
   double sum = 0.0;
-  for (std::size_t j = 0; j < body_.size(); ++j) {
-    const auto inf = panel_influence(body_[j], point, images, options_.integrals);
-    const auto jj = static_cast<Eigen::Index>(j);
-    sum += -body_potential[jj] * inf.dipole +
-           (body_normal_derivative.size() > 0 ? body_normal_derivative[jj] * inf.source : 0.0);
+  for (std::size_t p = 0; p < body_.size(); ++p) {
+    body_basis_.panel_influences(p, point, images, options_.integrals, influences);
+    for (const auto& c : influences) {
+      sum += -body_potential[c.coefficient] * c.dipole +
+             (body_normal_derivative.size() > 0 ? body_normal_derivative[c.coefficient] * c.source : 0.0);
+    }
   }
-  for (std::size_t j = 0; j < free_surface_.size(); ++j) {
-    const auto inf = panel_influence(free_surface_[j], point, images, options_.integrals);
-    const auto jj = static_cast<Eigen::Index>(j);
-    sum += -(free_surface_potential.size() > 0 ? free_surface_potential[jj] : 0.0) * inf.dipole +
-           free_surface_normal[jj] * inf.source;
+  for (std::size_t p = 0; p < free_surface_.size(); ++p) {
+    free_surface_basis_.panel_influences(p, point, images, options_.integrals, influences);
+    for (const auto& c : influences) {
+      sum += -(free_surface_potential.size() > 0 ? free_surface_potential[c.coefficient] : 0.0) * c.dipole +
+             (free_surface_normal.size() > 0 ? free_surface_normal[c.coefficient] * c.source : 0.0);
+    }
   }
   return sum / (4.0 * kPi);
 }

@@ -1,28 +1,37 @@
 /// @file
-/// The discrete mixed boundary-value problem of the Rankine panel method with constant panels
-/// (method.md §3.2): potential unknown on the body (normal derivative given), normal derivative
-/// unknown on the free surface (potential given). Collocation at panel centroids:
+/// The discrete mixed boundary-value problem of the Rankine panel method (method.md §3.2; Kring
+/// 1994 eqs. 3.6–3.7): potential unknown on the body (normal derivative given), normal derivative
+/// unknown on the free surface (potential given). Every field is expanded in the basis of its part
+/// (surface_basis.hpp: constant panels or bi-quadratic B-splines), f(x) = Σ_j f_j B_j(x), and the
+/// integral equation is collocated at the panel centroids x_i:
 ///
-///   2π Ψ_i + Σ_j D_ij Ψ_j − Σ_j S_ij (∂Ψ/∂n)_j = 0,  S_ij = ∬_j dS/r,  D_ij = ∬_j ∂(1/r)/∂n' dS
+///   Σ_j Ψ_j (2π B_j(x_i) + D_ij) − Σ_j (∂Ψ/∂n)_j S_ij = 0,
+///   S_ij = ∬ B_j dS/r,  D_ij = ∬ B_j ∂(1/r)/∂n' dS
 ///
-/// Unknown vector (size N = N_b + N_f):
+/// Unknown vector (size N = N_b + N_f), basis coefficients (= panel values for constant panels):
 ///
-///   | Ψ on body panels 0 … N_b−1 | ∂Ψ/∂n = Ψ_z on free-surface panels 0 … N_f−1 |
+///   | Ψ on the body, N_b coefficients | ∂Ψ/∂n = Ψ_z on the free surface, N_f coefficients |
 ///
-/// The left-hand matrix is assembled (OpenMP over columns), LU-factorised once (LAPACK) and then
-/// only back-substituted. Images (Symmetry) halve or quarter the unknowns; an odd z image gives
-/// φ = 0 on the whole plane z = 0 (the local problem of method.md §3.1, without free-surface panels).
+/// Every vector this class takes or returns holds coefficients; SurfaceBasis converts to and from
+/// centroid values (coefficients_from_values / values_at_centroids) and gives force weights
+/// (integration_weights). The left-hand matrix is assembled (OpenMP over collocation rows),
+/// LU-factorised once (LAPACK) and then only back-substituted. Images (Symmetry) halve or quarter the
+/// unknowns; an odd z image gives φ = 0 on the whole plane z = 0 (the local problem of method.md §3.1,
+/// without free-surface panels).
 ///
 /// Memory: the LU (N² doubles), the body rows of the free-surface dipole block (N_b × N_f; the
-/// free-surface rows are 2π·I because coplanar panels have no dipole influence) and, only when
-/// asked for, the source block of the body columns (N × N_b) for non-zero body normal velocity.
+/// free-surface rows are 2π·C_f because coplanar panels have no dipole influence) and, only when
+/// asked for, the source block of the body columns (N × N_b) for arbitrary body normal data, or
+/// its products with a few fixed body-data patterns (N × P, `body_normal_patterns`).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "hydroflex/rankine/dense_lu.hpp"
 #include "hydroflex/rankine/panel.hpp"
 #include "hydroflex/rankine/panel_integrals.hpp"
+#include "hydroflex/rankine/surface_basis.hpp"
 #include "hydroflex/rankine/symmetry.hpp"
 
 namespace hydroflex::rankine {
@@ -34,6 +43,15 @@ struct BoundaryProblemOptions {
   PanelIntegralOptions integrals;
   /// Keep S of the body columns so that solve() accepts a non-zero body normal derivative.
   bool body_normal_data = true;
+  /// Body normal-derivative patterns (N_b × P, coefficients) whose source products S·v are formed
+  /// during assembly: solve_patterns() then takes any combination of them without storing S.
+  MatrixX body_normal_patterns;
+  /// Constant panels or B-splines; B-splines need the grid layout of both parts.
+  BasisKind basis = BasisKind::constant;
+  std::optional<GridTopology> body_grid;
+  std::optional<GridTopology> free_surface_grid;
+  /// Columns of the Dirichlet-to-Neumann matrix formed per back-substitution (bounds the memory).
+  Eigen::Index dirichlet_to_neumann_block = 256;
 };
 
 /// Body potential and free-surface normal derivative of one solve.
@@ -55,11 +73,17 @@ class BoundaryProblem {
   [[nodiscard]] const std::vector<Panel>& body() const { return body_; }
   [[nodiscard]] const std::vector<Panel>& free_surface() const { return free_surface_; }
   [[nodiscard]] const Symmetry& symmetry() const { return symmetry_; }
+  [[nodiscard]] const SurfaceBasis& body_basis() const { return body_basis_; }
+  [[nodiscard]] const SurfaceBasis& free_surface_basis() const { return free_surface_basis_; }
 
   /// One solve. `body_normal_derivative` (size N_b) may be empty for zero (then no source block is
   /// needed); `free_surface_potential` (size N_f) may be empty for zero.
   [[nodiscard]] BoundarySolution solve(const VectorX& body_normal_derivative,
                                        const VectorX& free_surface_potential) const;
+  /// One solve with body normal data Σ_p amplitude_p · pattern_p (options.body_normal_patterns).
+  [[nodiscard]] BoundarySolution solve_patterns(const VectorX& pattern_amplitudes,
+                                                const VectorX& free_surface_potential) const;
+  [[nodiscard]] Eigen::Index num_patterns() const { return pattern_source_.cols(); }
 
   /// The discrete Dirichlet-to-Neumann matrix ψ_f → ψ_z,f for zero body normal data (N_f × N_f),
   /// by one multi-right-hand-side back-substitution (BLAS 3). Per time step a matrix–vector
@@ -88,8 +112,13 @@ class BoundaryProblem {
   Symmetry symmetry_;
   BoundaryProblemOptions options_;
   DenseLu lu_;
+  SurfaceBasis body_basis_;
+  SurfaceBasis free_surface_basis_;
   MatrixX body_source_;     ///< S_{:, body}   (N × N_b), only with body_normal_data
+  MatrixX pattern_source_;  ///< S_{:, body} · patterns (N × P)
   MatrixX body_fs_dipole_;  ///< D_{body, fs}  (N_b × N_f)
+  Eigen::SparseMatrix<double> free_surface_collocation_;  ///< C_f (N_f × N_f)
+  [[nodiscard]] VectorX solve_rhs(VectorX rhs, const VectorX& free_surface_potential) const;
   double assembly_seconds_ = 0.0;
   double factorisation_seconds_ = 0.0;
 };
@@ -103,7 +132,8 @@ struct Influence {
                                         const std::vector<Symmetry::Image>& images,
                                         const PanelIntegralOptions& options);
 
-/// Full S and D matrices (collocation at every centroid, images included), for tests on small meshes.
+/// Full S and D matrices (collocation at every centroid, images included, constant panels), for
+/// tests on small meshes.
 struct InfluenceMatrices {
   MatrixX source;
   MatrixX dipole;

@@ -84,12 +84,6 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
     const auto parity = dof_parity(options.dofs[static_cast<std::size_t>(d)]);
     groups[{static_cast<int>(parity.x_plane), static_cast<int>(parity.y_plane)}].push_back(d);
   }
-  const VectorX areas = [&] {
-    VectorX a(static_cast<Eigen::Index>(body_quarter.size()));
-    for (std::size_t i = 0; i < body_quarter.size(); ++i)
-      a[static_cast<Eigen::Index>(i)] = body_quarter[i].area;
-    return a;
-  }();
   const double copies = 4.0;  // quarter → whole body
   const auto nf = static_cast<Eigen::Index>(free_surface_quarter.size());
 
@@ -98,17 +92,28 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
                                   Parity::odd};
     const Symmetry memory_symmetry{static_cast<Parity>(parity.first), static_cast<Parity>(parity.second),
                                    Parity::none};
-    // 1. Local problem: N_k, a0, ∂N_k/∂z on the free surface.
+    // 1. Memory problem, factorised once for the group (its bases also serve the local problem's
+    //    free-surface data).
+    BoundaryProblemOptions memory_options = options.boundary;
+    memory_options.body_normal_data = false;
+    const BoundaryProblem memory(body_quarter, free_surface_quarter, memory_symmetry, memory_options);
+    result.assembly_seconds += memory.assembly_seconds();
+    result.factorisation_seconds += memory.factorisation_seconds();
+    result.unknowns = std::max<long long>(result.unknowns, memory.num_body() + memory.num_free_surface());
+    // 2. Local problem: N_k, a0, ∂N_k/∂z on the free surface.
     const BoundaryProblem local(body_quarter, {}, local_symmetry, options.boundary);
-    std::vector<VectorX> normals;
+    std::vector<VectorX> normals;  // n_k at the body centroids
     std::vector<VectorX> initial_elevation;
     for (const Eigen::Index d : members)
       normals.push_back(generalized_normal(body_quarter, options.dofs[static_cast<std::size_t>(d)]));
+    std::vector<VectorX> force_weights;  // ∬ n_j B_c dS over the stored quarter
+    for (const auto& nj : normals) force_weights.push_back(local.body_basis().integration_weights(nj));
     for (std::size_t a = 0; a < members.size(); ++a) {
-      const VectorX local_potential = local.solve(normals[a], VectorX()).body_potential;
+      const VectorX body_data = local.body_basis().coefficients_from_values(normals[a]);
+      const VectorX local_potential = local.solve(body_data, VectorX()).body_potential;
       for (std::size_t b = 0; b < members.size(); ++b) {
         result.added_mass_infinite(members[b], members[a]) =
-            options.density * copies * (local_potential.array() * normals[b].array() * areas.array()).sum();
+            options.density * copies * force_weights[b].dot(local_potential);
       }
       VectorX dz(nf);
       const double eps = options.vertical_step;
@@ -116,24 +121,17 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
       for (Eigen::Index i = 0; i < nf; ++i) {
         Vec3 point = free_surface_quarter[static_cast<std::size_t>(i)].centroid;
         point.z() = -eps;
-        dz[i] = -local.potential_at(point, local_potential, normals[a], VectorX(), VectorX()) / eps;
+        dz[i] = -local.potential_at(point, local_potential, body_data, VectorX(), VectorX()) / eps;
       }
-      initial_elevation.push_back(dz);
+      initial_elevation.push_back(memory.free_surface_basis().coefficients_from_values(dz));
     }
     result.assembly_seconds += local.assembly_seconds();
     result.factorisation_seconds += local.factorisation_seconds();
 
-    // 2. Memory problem, factorised once for the group.
-    BoundaryProblemOptions memory_options = options.boundary;
-    memory_options.body_normal_data = false;
-    const BoundaryProblem memory(body_quarter, free_surface_quarter, memory_symmetry, memory_options);
-    result.assembly_seconds += memory.assembly_seconds();
-    result.factorisation_seconds += memory.factorisation_seconds();
-    result.unknowns = std::max<long long>(result.unknowns, memory.num_body() + memory.num_free_surface());
     // 3. Adjoint weights: K_jk(t) = −gρ·copies·(u_j · ζ(t)).
     std::vector<VectorX> adjoint;
     for (std::size_t b = 0; b < members.size(); ++b) {
-      adjoint.push_back(memory.adjoint_body_functional((normals[b].array() * areas.array()).matrix()));
+      adjoint.push_back(memory.adjoint_body_functional(memory.body_basis().integration_weights(normals[b])));
     }
     FreeSurfaceMarcherOptions marcher_options{options.time_step, options.gravity,
                                               options.beach,     options.allow_unstable_time_step,
