@@ -21,12 +21,13 @@ inline FreeSurfaceMarcherOptions marcher_options(double time_step, bool allow_un
   return options;
 }
 
-/// Quarter (x ≥ 0, y ≥ 0) square grid of side `length` with panel size h, index = iy·n + ix.
+/// Quarter (x ≥ 0, y ≥ 0) square grid of side `length` with panel size h, index = ix·n + iy: grid
+/// rows run along x, columns along y (the vertex order of surface_basis.hpp with the normal +z).
 inline std::vector<Panel> square_grid(double length, double h) {
   const int n = static_cast<int>(std::lround(length / h));
   std::vector<Panel> panels;
-  for (int iy = 0; iy < n; ++iy) {
-    for (int ix = 0; ix < n; ++ix) {
+  for (int ix = 0; ix < n; ++ix) {
+    for (int iy = 0; iy < n; ++iy) {
       const double x0 = ix * h, y0 = iy * h;
       panels.push_back(Panel::from_vertices(
           {Vec3(x0, y0, 0), Vec3(x0 + h, y0, 0), Vec3(x0 + h, y0 + h, 0), Vec3(x0, y0 + h, 0)}));
@@ -56,11 +57,19 @@ struct CauchyPoissonRun {
   double max_error = 0.0;  ///< max over the probes and times, relative to A
 };
 
-inline CauchyPoissonRun run_cauchy_poisson(double h, double dt) {
+/// Layout of square_grid(): rows along x from the plane x = 0, columns along y from y = 0.
+inline GridTopology square_grid_topology(double length, double h) {
+  const int n = static_cast<int>(std::lround(length / h));
+  return GridTopology{n, n, GridEdge::plane_x, GridEdge::open, GridEdge::plane_y, GridEdge::open};
+}
+
+inline CauchyPoissonRun run_cauchy_poisson(double h, double dt, BasisKind basis = BasisKind::constant) {
   const double sigma = 1.0, amplitude = 1.0, length = 8.0;
   const auto panels = square_grid(length, h);
   BoundaryProblemOptions options;
   options.body_normal_data = false;
+  options.basis = basis;
+  options.free_surface_grid = square_grid_topology(length, h);
   const BoundaryProblem problem({}, panels, Symmetry{Parity::even, Parity::even, Parity::none}, options);
   FreeSurfaceMarcher marcher(problem, marcher_options(dt));
   const auto nf = problem.num_free_surface();
@@ -69,7 +78,8 @@ inline CauchyPoissonRun run_cauchy_poisson(double h, double dt) {
     const Vec3& c = panels[static_cast<std::size_t>(i)].centroid;
     zeta0[i] = amplitude * std::exp(-(c.x() * c.x() + c.y() * c.y()) / (sigma * sigma));
   }
-  marcher.initialize(zeta0, VectorX::Zero(nf));
+  const SurfaceBasis& fs_basis = problem.free_surface_basis();
+  marcher.initialize(fs_basis.coefficients_from_values(zeta0), VectorX::Zero(nf));
   // Probes: the panels whose centroids lie on the diagonal at r ≈ 0.35, 1.4, 2.5 m.
   std::vector<Eigen::Index> probes;
   const int n = static_cast<int>(std::lround(length / h));
@@ -84,10 +94,11 @@ inline CauchyPoissonRun run_cauchy_poisson(double h, double dt) {
   for (long long s = 1; s <= steps; ++s) {
     marcher.commit(marcher.compute());
     if (s % static_cast<long long>(std::lround(0.5 / dt)) != 0) continue;
+    const VectorX zeta = fs_basis.values_at_centroids(marcher.state().elevation);
     for (const auto p : probes) {
       const Vec3& c = panels[static_cast<std::size_t>(p)].centroid;
       const double exact = cauchy_poisson_exact(std::hypot(c.x(), c.y()), marcher.time(), amplitude, sigma);
-      run.max_error = std::max(run.max_error, std::abs(marcher.state().elevation[p] - exact) / amplitude);
+      run.max_error = std::max(run.max_error, std::abs(zeta[p] - exact) / amplitude);
     }
   }
   return run;

@@ -53,6 +53,18 @@ HemisphereRadiationSetup hemisphere_radiation_setup(const HemisphereRadiationSet
   // 2 r_c/c_g = 8π/(5 ratio Δφ ω) with c_g = g/(2ω).
   const double dphi = 2.0 * core::kPi / settings.num_azimuth;
   o.echo_time_constant = 8.0 * core::kPi / (5.0 * settings.radial_size_ratio * dphi);
+  // Grid layouts of the quarter meshes (rows: polar angle from the pole / rings from the waterline;
+  // columns: azimuth from the plane y = 0 to the plane x = 0) for the B-spline basis.
+  const int sectors = num_sectors(settings.num_azimuth, MeshPart::quarter);
+  o.boundary.basis = settings.basis;
+  o.boundary.body_grid = GridTopology{settings.num_polar, sectors,           GridEdge::open,
+                                      GridEdge::open,     GridEdge::plane_y, GridEdge::plane_x};
+  o.boundary.free_surface_grid = GridTopology{static_cast<int>(setup.free_surface.size()) / sectors,
+                                              sectors,
+                                              GridEdge::open,
+                                              GridEdge::open,
+                                              GridEdge::plane_y,
+                                              GridEdge::plane_x};
   if (settings.filter_interval > 0) {
     o.filter_sectors = num_sectors(settings.num_azimuth, MeshPart::quarter);
     o.filter_rings = static_cast<int>(setup.free_surface.size()) / o.filter_sectors;
