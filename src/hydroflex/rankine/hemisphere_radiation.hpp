@@ -13,9 +13,9 @@ namespace hydroflex::rankine {
 struct HemisphereRadiationSettings {
   double radius = 1.0;                    ///< a, m
   int num_azimuth = 64;                   ///< body and free-surface panels around the full circle
-  int num_polar = 32;                     ///< body panels from the keel to the waterline
+  int num_polar = 40;                     ///< body panels from the keel to the waterline
   double free_surface_radius = 200.0;     ///< × a: outer radius of the free surface
-  double radial_size_ratio = 0.5;         ///< free-surface radial panel size / azimuthal size
+  double radial_size_ratio = 0.35;        ///< free-surface radial panel size / azimuthal size
   double beach_start = 0.4;               ///< × free-surface radius: where the beach begins
   double beach_strength = 0.48;           ///< ν_max × √(a/g)
   double time_step = 0.125;               ///< × √(a/g)  (0.04 s for a = 1 m)

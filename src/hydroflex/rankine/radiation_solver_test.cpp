@@ -106,7 +106,7 @@ TEST_F(HemisphereRadiation, HeaveMatchesHulme1982) {
                 mu(w, 1), row[1], 100 * dmu, lambda(w, 1), row[2], 100 * (lambda(w, 1) / row[2] - 1.0));
     // The 2 % on μ33 over ka = 0.1–3 (measured max 0.18 %).
     EXPECT_LT(std::abs(dmu), 0.02) << "ka = " << ka << ": mu33 " << mu(w, 1) << " vs " << row[1];
-    // λ33: the 2 % of the value (measured max 1.13 %, at ka = 0.1).
+    // λ33: the 2 % of the value (measured max 1.11 %, at ka = 3).
     const double dl = lambda(w, 1) - row[2];
     EXPECT_LT(std::abs(dl), 0.02 * row[2])
         << "ka = " << ka << ": lambda33 " << lambda(w, 1) << " vs " << row[2];
@@ -131,17 +131,16 @@ TEST_F(HemisphereRadiation, SurgeMatchesHulmeTableWithin3Percent) {
     const double dmu = mu(w, 0) / row[1] - 1.0;
     std::printf("surge ka=%.2f mu11 %.4f (Hulme %.4f, %+.2f %%) lambda11 %.4f (Hulme %.4f)\n", ka, mu(w, 0),
                 row[1], 100 * dmu, lambda(w, 0), row.size() > 2 ? row[2] : std::nan(""));
-    // The 3 % (measured max 2.84 % at ka = 0.7, where this partial table's value is 1.2 %
-    // above WAMIT's at the same kR; −1.4 % elsewhere).
+    // The 3 % (measured max 2.09 % at ka = 0.7, where this partial table's value is 1.2 %
+    // above WAMIT's at the same kR and breaks the smooth trend of its neighbours; ≤ 0.7 % elsewhere).
     EXPECT_LT(std::abs(dmu), 0.03) << "ka = " << ka << ": mu11 " << mu(w, 0) << " vs " << row[1];
     worst_mu = std::max(worst_mu, std::abs(dmu));
     if (row.size() > 2 && std::isfinite(row[2])) {
-      // λ11 comes out 2.2–3.2 % low for ka = 0.4–1.4 (cause not identified; the surge local
-      // potential is singular at the waterline): bound 3.5 % of max(λ11, 0.05), i.e. above the
-      // issue's 3 % (shortfall stated in docs/validation.md). Below ka 0.4, λ11 ≤ 0.026 is two orders
-      // under its peak, at the noise level of the record: 3.5 % of 0.05 absolute.
+      // The 3 % of max(λ11, 0.05) (measured ≤ 1.3 % for ka = 0.4–1.4 with the default
+      // mesh). Below ka 0.4, λ11 ≤ 0.026 is two orders under its peak, at the noise level of the
+      // truncated record: 3 % of 0.05 absolute there.
       const double dl = lambda(w, 0) - row[2];
-      EXPECT_LT(std::abs(dl), 0.035 * std::max(row[2], 0.05))
+      EXPECT_LT(std::abs(dl), 0.03 * std::max(row[2], 0.05))
           << "ka = " << ka << ": lambda11 " << lambda(w, 0) << " vs " << row[2];
     }
     ++compared;
@@ -163,14 +162,14 @@ TEST_F(HemisphereRadiation, SurgeMatchesWamitWithin3Percent) {
     const auto i = static_cast<Eigen::Index>(std::floor(position));
     const double f = position - static_cast<double>(i);
     const double mu11 = (1 - f) * mu(i, 0) + f * mu(i + 1, 0);
-    const double allowed = 0.03;  // the criterion (measured max 1.47 %)
+    const double allowed = 0.03;  // the criterion (measured max 0.7 %)
     std::printf("surge kR=%.4f mu11 %.4f (WAMIT %.4f, %+.2f %%)\n", kr, mu11, row[3],
                 100 * (mu11 / row[3] - 1.0));
     EXPECT_NEAR(mu11 / row[3], 1.0, allowed) << "kR = " << kr;
-    // Damping: same bound as against Hulme's table (3.5 % of max(λ11, 0.05), see above).
+    // Damping: same bound as against Hulme's table (3 % of max(λ11, 0.05), see above).
     const double lambda11 = (1 - f) * lambda(i, 0) + f * lambda(i + 1, 0);
     std::printf("surge kR=%.4f lambda11 %.4f (WAMIT %.4f)\n", kr, lambda11, row[4]);
-    EXPECT_LT(std::abs(lambda11 - row[4]), 0.035 * std::max(row[4], 0.05)) << "kR = " << kr;
+    EXPECT_LT(std::abs(lambda11 - row[4]), 0.03 * std::max(row[4], 0.05)) << "kR = " << kr;
     ++compared;
   }
   EXPECT_GT(compared, 5);
