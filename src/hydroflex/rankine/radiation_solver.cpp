@@ -153,6 +153,11 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
           result.impulse_response[static_cast<std::size_t>(n)](members[b], members[a]) =
               -options.gravity * options.density * copies * adjoint[b].dot(zeta);
         }
+        if (options.on_free_surface_state && options.snapshot_every_steps > 0 &&
+            n % options.snapshot_every_steps == 0) {
+          options.on_free_surface_state(options.dofs[static_cast<std::size_t>(members[a])], result.times[n],
+                                        memory.free_surface_basis().values_at_centroids(zeta));
+        }
         if (n < num_steps) marcher.commit(marcher.compute());
       }
       result.steps += num_steps;

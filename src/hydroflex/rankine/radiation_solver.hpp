@@ -16,6 +16,7 @@
 /// each dof uses the images of its parity (two LU factorisations per parity group).
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "hydroflex/rankine/free_surface_marcher.hpp"
@@ -44,6 +45,12 @@ struct RadiationOptions {
   bool allow_unstable_time_step = false;
   /// Step for ∂N/∂z on z = 0 by the odd-symmetric difference −N(z = −ε)/ε (error O(ε²)), m.
   double vertical_step = 1e-4;
+
+  /// Free-surface snapshots (optional): called with the dof of the impulse, t_n and ζ(t_n) at the
+  /// centroids of the quarter free-surface panels (centroid values, converted from the basis
+  /// coefficients), every `snapshot_every_steps` steps from t = 0 (0 or no callback: never).
+  std::function<void(RigidDof dof, double time, const VectorX& elevation)> on_free_surface_state;
+  int snapshot_every_steps = 0;
 
   void validate() const;
 };
