@@ -40,6 +40,11 @@ FreeSurfaceMarcher::FreeSurfaceMarcher(const BoundaryProblem& problem, FreeSurfa
       nu_[i] = beach.strength * s * s;
     }
   }
+  if (options_.beach_damping.size() > 0) {
+    HYDROFLEX_VERIFY(options_.beach_damping.size() == nf,
+                     "beach damping of size " << options_.beach_damping.size() << " for " << nf << " panels");
+    nu_ = options_.beach_damping;
+  }
   if (options_.explicit_operator) dirichlet_to_neumann_ = problem.dirichlet_to_neumann_matrix();
   const double lambda = dirichlet_to_neumann_spectral_radius(problem);
   stable_time_step_ = lambda > 0.0 ? 2.0 / std::sqrt(options_.gravity * lambda) : 1e300;
@@ -69,12 +74,19 @@ void FreeSurfaceMarcher::initialize(const VectorX& elevation, const VectorX& pot
   state_.step = 0;
 }
 
-FreeSurfaceState FreeSurfaceMarcher::compute() const {
+FreeSurfaceState FreeSurfaceMarcher::compute() const { return compute(VectorX()); }
+
+FreeSurfaceState FreeSurfaceMarcher::compute(const VectorX& normal_velocity_source) const {
   const double dt = options_.time_step;
   const double g = options_.gravity;
-  const VectorX psi_z = options_.explicit_operator
-                            ? VectorX(dirichlet_to_neumann_ * state_.potential)
-                            : problem_->solve(VectorX(), state_.potential).free_surface_normal;
+  VectorX psi_z = options_.explicit_operator
+                      ? VectorX(dirichlet_to_neumann_ * state_.potential)
+                      : problem_->solve(VectorX(), state_.potential).free_surface_normal;
+  if (normal_velocity_source.size() > 0) {
+    HYDROFLEX_VERIFY(normal_velocity_source.size() == psi_z.size(),
+                     "free-surface source of size " << normal_velocity_source.size());
+    psi_z += normal_velocity_source;
+  }
   FreeSurfaceState next;
   next.elevation = ((1.0 - dt * nu_.array()) * state_.elevation.array() +
                     dt * (psi_z.array() + nu_.array().square() / g * state_.potential.array())) /

@@ -45,6 +45,9 @@ struct FreeSurfaceMarcherOptions {
   /// Form the Dirichlet-to-Neumann matrix once and use a matrix–vector product per step instead
   /// of a back-substitution (faster; N_f² more memory).
   bool explicit_operator = true;
+  /// ν per free-surface coefficient (1/s), replacing the radial `beach` when not empty (grids
+  /// around ships, whose beach follows the outer boundary of the patches).
+  VectorX beach_damping;
 };
 
 /// ζ at t_n and ψ at t_{n+½} on the free-surface panels.
@@ -64,6 +67,12 @@ class FreeSurfaceMarcher {
   void initialize(const VectorX& elevation, const VectorX& potential);
   /// The state after one more step (pure; call as often as needed).
   [[nodiscard]] FreeSurfaceState compute() const;
+  /// The same step with a known term added to ψ_z^{n+½} in the kinematic condition (size N_f,
+  /// free-surface coefficients; empty: none, then bit-identical to compute()). It carries what the
+  /// Dirichlet-to-Neumann map of the free-surface data does not: the free-surface response to body
+  /// normal data (incident-wave forcing of the diffraction problem) and the local flow's φ_z =
+  /// Σ q̇_k ∂N_k/∂z of a moving body, both taken at t_{n+½}.
+  [[nodiscard]] FreeSurfaceState compute(const VectorX& normal_velocity_source) const;
   /// Accept a computed step.
   void commit(FreeSurfaceState state);
 

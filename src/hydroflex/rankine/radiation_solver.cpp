@@ -57,13 +57,17 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
                                   const std::vector<Panel>& free_surface_quarter,
                                   const RadiationOptions& options) {
   options.validate();
-  validate_body_panels(body_quarter, 4.0);
+  const bool quarter = options.fore_aft_symmetric;
+  const double copies = quarter ? 4.0 : 2.0;  // stored part → whole body
+  validate_body_panels(body_quarter, copies);
   for (const auto& p : body_quarter) {
     for (int k = 0; k < p.num_vertices; ++k) {
       const Vec3& v = p.vertices[static_cast<std::size_t>(k)];
-      if (v.x() < -1e-9 || v.y() < -1e-9) {
+      if ((quarter && v.x() < -1e-9) || v.y() < -1e-9) {
         throw core::InputError("", 0, "body",
-                               "radiation needs the quarter x >= 0, y >= 0 of a doubly symmetric body");
+                               quarter
+                                   ? "radiation needs the quarter x >= 0, y >= 0 of a doubly symmetric body"
+                                   : "radiation needs the half y >= 0 of a port-starboard symmetric body");
       }
     }
   }
@@ -81,10 +85,10 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
   // Group the dofs by parity: cross terms between groups vanish by symmetry.
   std::map<std::pair<int, int>, std::vector<Eigen::Index>> groups;
   for (Eigen::Index d = 0; d < ndof; ++d) {
-    const auto parity = dof_parity(options.dofs[static_cast<std::size_t>(d)]);
+    auto parity = dof_parity(options.dofs[static_cast<std::size_t>(d)]);
+    if (!quarter) parity.x_plane = Parity::none;  // no fore-aft symmetry: x parity not used
     groups[{static_cast<int>(parity.x_plane), static_cast<int>(parity.y_plane)}].push_back(d);
   }
-  const double copies = 4.0;  // quarter → whole body
   const auto nf = static_cast<Eigen::Index>(free_surface_quarter.size());
 
   for (const auto& [parity, members] : groups) {
@@ -115,6 +119,7 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
         result.added_mass_infinite(members[b], members[a]) =
             options.density * copies * force_weights[b].dot(local_potential);
       }
+      // ∂N/∂z = −N(z = −ε)/ε + O(ε²) at the free-surface centroids (N is odd in z).
       VectorX dz(nf);
       const double eps = options.vertical_step;
 #pragma omp parallel for schedule(dynamic, 8)
@@ -136,11 +141,13 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
     FreeSurfaceMarcherOptions marcher_options{options.time_step, options.gravity,
                                               options.beach,     options.allow_unstable_time_step,
                                               std::nullopt,      options.filter_interval};
+    marcher_options.beach_damping = options.beach_damping;
     if (options.filter_rings > 0) {
-      // Quarter grid: sector 0 borders the plane y = 0, the last sector the plane x = 0.
+      // Quarter grid: sector 0 borders the plane y = 0, the last sector the plane x = 0; half grid:
+      // both end sectors border the plane y = 0.
       marcher_options.filter_grid =
           StructuredGrid{options.filter_rings, options.filter_sectors, static_cast<Parity>(parity.second),
-                         static_cast<Parity>(parity.first), false};
+                         static_cast<Parity>(quarter ? parity.first : parity.second), false};
     }
     const auto march_start = std::chrono::steady_clock::now();
     for (std::size_t a = 0; a < members.size(); ++a) {

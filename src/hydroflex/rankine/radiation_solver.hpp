@@ -12,8 +12,9 @@
 ///       B_jk(ω) = ∫₀^T K_jk(t) cos ωt w(t) dt,   A_jk(ω) = a0_jk − (1/ω) ∫₀^T K_jk(t) sin ωt w(t) dt
 ///     with a cosine taper w over the last part of the record.
 ///
-/// The body must be symmetric about x = 0 and y = 0; only the quarter x ≥ 0, y ≥ 0 is stored and
-/// each dof uses the images of its parity (two LU factorisations per parity group).
+/// The body must be symmetric about y = 0 and, with fore_aft_symmetric (the default), also about
+/// x = 0: only the half y ≥ 0 (or the quarter x ≥ 0, y ≥ 0) is stored and each dof uses the images
+/// of its parity (two LU factorisations per parity group).
 #pragma once
 
 #include <functional>
@@ -36,6 +37,10 @@ struct RadiationOptions {
   /// t_echo; the record used at ω is cut to min(duration, 0.9 t_echo) (docs/theory/rankine.md §5).
   double echo_time_constant = 0.0;
   BeachOptions beach;
+  /// ν per free-surface panel (1/s), replacing the radial `beach` when not empty.
+  VectorX beach_damping;
+  /// true: the stored meshes are the quarter x ≥ 0, y ≥ 0 (hemisphere); false: the half y ≥ 0 (ships).
+  bool fore_aft_symmetric = true;
   /// Rings × sectors of the quarter free-surface grid for the low-pass filter (0 rings: no filter).
   int filter_rings = 0;
   int filter_sectors = 0;

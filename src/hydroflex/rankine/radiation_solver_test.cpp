@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/rankine/hemisphere_mesh.hpp"
 #include "hydroflex/rankine/hemisphere_radiation.hpp"
 
 namespace hydroflex::rankine {
@@ -262,6 +263,50 @@ TEST(RadiationSolver, RejectsBodyOutsideTheQuarterAndBadOptions) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("frequencies"), std::string::npos) << e.what();
   }
+}
+
+// The half-body path (images about y = 0 only, as for ships) must reproduce the quarter path
+// (images about x = 0 and y = 0) on the same, mirror-symmetric hemisphere: the two systems differ
+// only by the order of summation of the same panel integrals, so the impulse responses agree to
+// round-off (1e-9 of their peak; measured ~1e-13). Filter included (both ends of the half grid are
+// mirrored about y = 0).
+TEST(RadiationSolver, HalfBodyPathReproducesQuarterPath) {
+  HemisphereRadiationSettings settings;
+  settings.num_azimuth = 16;
+  settings.num_polar = 4;
+  settings.free_surface_radius = 6.0;
+  settings.duration = 6.0;
+  auto quarter = hemisphere_radiation_setup(settings);
+  quarter.options.dofs = {RigidDof::surge, RigidDof::heave, RigidDof::pitch};
+  quarter.options.frequencies = {1.0, 3.0};
+  quarter.options.echo_time_constant = 0.0;
+  auto half_options = quarter.options;
+  half_options.fore_aft_symmetric = false;
+  half_options.filter_sectors = num_sectors(settings.num_azimuth, MeshPart::half);
+  half_options.filter_rings = quarter.options.filter_rings;
+  const auto half_body = hemisphere_panels(HemisphereMeshOptions{1.0, 16, 4, false, MeshPart::half});
+  const auto fs_radii = PolarFreeSurfaceOptions{1.0, 6.0, 16, settings.radial_size_ratio, MeshPart::half};
+  const auto half_fs = polar_free_surface_panels(fs_radii);
+  ASSERT_EQ(half_fs.size(), 2 * quarter.free_surface.size());
+  const auto a = compute_radiation(quarter.body, quarter.free_surface, quarter.options);
+  const auto b = compute_radiation(half_body, half_fs, half_options);
+  const double scale = a.added_mass_infinite.cwiseAbs().maxCoeff();
+  EXPECT_LT((a.added_mass_infinite - b.added_mass_infinite).cwiseAbs().maxCoeff(), 1e-9 * scale);
+  double peak = 0.0, difference = 0.0;
+  for (std::size_t n = 0; n < a.impulse_response.size(); ++n) {
+    peak = std::max(peak, a.impulse_response[n].cwiseAbs().maxCoeff());
+    difference = std::max(difference, (a.impulse_response[n] - b.impulse_response[n]).cwiseAbs().maxCoeff());
+  }
+  std::printf("half vs quarter: A_inf %.2e, K %.2e of the peak\n",
+              (a.added_mass_infinite - b.added_mass_infinite).cwiseAbs().maxCoeff() / scale,
+              difference / peak);
+  EXPECT_GT(peak, 0.0);
+  EXPECT_LT(difference, 1e-9 * peak);
+  // Surge–pitch coupling exists (same parity); surge–heave vanishes: exactly on the quarter path
+  // (different x parity, not computed), to round-off on the half path (same group there).
+  EXPECT_GT(std::abs(a.added_mass_infinite(0, 2)), 1e-3 * scale);
+  EXPECT_EQ(a.added_mass_infinite(0, 1), 0.0);
+  EXPECT_LT(std::abs(b.added_mass_infinite(0, 1)), 1e-9 * scale);
 }
 
 TEST(RadiationSolver, TransformOfAnalyticImpulseResponse) {
