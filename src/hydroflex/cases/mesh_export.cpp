@@ -14,6 +14,7 @@
 #include "hydroflex/geometry/free_surface_grid.hpp"
 #include "hydroflex/geometry/mean_wetted_surface.hpp"
 #include "hydroflex/geometry/section_cut.hpp"
+#include "hydroflex/io/vtk_series_writer.hpp"
 
 namespace hydroflex::cases {
 
@@ -23,51 +24,22 @@ namespace fs = std::filesystem;
 using geometry::HullMesh;
 using geometry::Vec3;
 
-struct CellArray {
-  std::string name;
-  std::vector<double> values;
-  int components = 1;
-};
+using CellArray = io::VtkArray;
 
-/// VTK XML UnstructuredGrid (ASCII) of polygons or polylines.
+/// VTK XML UnstructuredGrid (ASCII) of polygons or polylines (io::write_vtu).
 void write_vtu(const fs::path& path, const std::vector<Vec3>& points,
-               const std::vector<std::vector<std::size_t>>& cells, int cell_type,
+               const std::vector<std::vector<std::size_t>>& cells, io::VtkCellKind kind,
                const std::vector<CellArray>& cell_data, const std::vector<CellArray>& point_data = {}) {
-  std::ofstream out(path);
-  if (!out) throw core::InputError(path.string(), 0, "", "cannot write the mesh file");
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
-         "byte_order=\"LittleEndian\">\n"
-      << "<UnstructuredGrid>\n"
-      << fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", points.size(), cells.size())
-      << "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const auto& p : points) out << fmt::format("{:.10g} {:.10g} {:.10g}\n", p.x(), p.y(), p.z());
-  out << "</DataArray></Points>\n<Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  io::VtkPoints xyz;
+  xyz.reserve(points.size());
+  for (const auto& p : points) xyz.push_back({p.x(), p.y(), p.z()});
+  io::VtkCells connectivity;
+  connectivity.reserve(cells.size());
   for (const auto& c : cells) {
-    for (std::size_t v : c) out << v << ' ';
-    out << '\n';
+    auto& cell = connectivity.emplace_back();
+    for (const std::size_t v : c) cell.push_back(static_cast<int>(v));
   }
-  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  std::size_t offset = 0;
-  for (const auto& c : cells) out << (offset += c.size()) << '\n';
-  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (const auto& c : cells) out << (cell_type == 4 ? 4 : (c.size() == 3 ? 5 : 9)) << '\n';
-  out << "</DataArray></Cells>\n";
-  auto arrays = [&](const char* tag, const std::vector<CellArray>& data) {
-    if (data.empty()) return;
-    out << '<' << tag << ">\n";
-    for (const auto& a : data) {
-      out << fmt::format(
-          "<DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"ascii\">\n", a.name,
-          a.components);
-      for (double v : a.values) out << fmt::format("{:.10g}\n", v);
-      out << "</DataArray>\n";
-    }
-    out << "</" << tag << ">\n";
-  };
-  arrays("CellData", cell_data);
-  arrays("PointData", point_data);
-  out << "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-  if (!out) throw core::InputError(path.string(), 0, "", "error while writing the mesh file");
+  io::write_vtu(path, xyz, connectivity, kind, cell_data, point_data);
 }
 
 /// A panel mesh with `normal` and `area` cell data (plus extra arrays).
@@ -83,7 +55,7 @@ void write_panels(const fs::path& path, const HullMesh& mesh, std::vector<CellAr
     area.values.push_back(p.area);
   }
   extra.insert(extra.begin(), {normal, area});
-  write_vtu(path, mesh.vertices(), cells, 0, extra);
+  write_vtu(path, mesh.vertices(), cells, io::VtkCellKind::polygon, extra);
 }
 
 CellArray patch_ids(const geometry::PatchedMesh& m) {
@@ -188,7 +160,8 @@ core::RunSummary export_meshes(io::CaseDocument& doc, const fs::path& out_dir) {
     lines.push_back(std::move(line));
     station.values.push_back(static_cast<double>(k));
   }
-  write_vtu(out_dir / "sections.vtu", points, lines, 4, {station}, {deadrise, flare, knuckle});
+  write_vtu(out_dir / "sections.vtu", points, lines, io::VtkCellKind::polyline, {station},
+            {deadrise, flare, knuckle});
   {
     std::ofstream out(out_dir / "hydrostatics.json");
     out << hydrostatics_json(floating);
