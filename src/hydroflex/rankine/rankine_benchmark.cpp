@@ -3,12 +3,16 @@
 // (streaming the LU factors once), all on this machine in the same program.
 //
 // Run: build/.../rankine_benchmark --benchmark_counters_tabular=true
-// The N = 8000 targets are extrapolated from the sizes here (assembly ∝ N², LU ∝ N³).
+// BM_Targets8000 measures the N = 8000 targets directly (once: about 1.3 GB and a minute
+// on 2 cores); the smaller sizes show the scaling.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "hydroflex/rankine/boundary_problem.hpp"
@@ -36,6 +40,50 @@ Mesh mesh_of_size(int unknowns) {
   m.free_surface = polar_free_surface_panels(
       PolarFreeSurfaceOptions{1.0, std::pow(growth, rings), azimuth, 1.0, MeshPart::full});
   return m;
+}
+
+/// Resident set size and its peak since the last reset, bytes (/proc/self/status).
+struct Resident {
+  double current = 0.0;
+  double peak = 0.0;
+};
+Resident resident_memory() {
+  std::ifstream status("/proc/self/status");
+  Resident r;
+  std::string key;
+  while (status >> key) {
+    double kib = 0.0;
+    if (key == "VmRSS:" && status >> kib) r.current = kib * 1024.0;
+    if (key == "VmHWM:" && status >> kib) r.peak = kib * 1024.0;
+  }
+  return r;
+}
+/// Resets VmHWM to the current RSS (Linux ≥ 4.0: "5" > /proc/self/clear_refs); false if refused.
+bool reset_peak_memory() {
+  std::ofstream clear("/proc/self/clear_refs");
+  clear << "5";
+  clear.flush();
+  return static_cast<bool>(clear);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Wall time of one read of `a` by all threads (8 independent partial sums per thread, so that
+/// the adds are not latency-bound and the loop runs at memory bandwidth).
+double stream_seconds(const std::vector<double>& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto blocks = static_cast<std::ptrdiff_t>(a.size() / 8);
+  double sum = 0.0;
+#pragma omp parallel for reduction(+ : sum) schedule(static)
+  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    const double* p = a.data() + 8 * b;
+    sum += ((p[0] + p[1]) + (p[2] + p[3])) + ((p[4] + p[5]) + (p[6] + p[7]));
+  }
+  for (std::size_t i = static_cast<std::size_t>(8 * blocks); i < a.size(); ++i) sum += a[i];
+  benchmark::DoNotOptimize(sum);
+  return seconds_since(t0);
 }
 
 void BM_AssemblyAndLu(benchmark::State& state) {
@@ -74,6 +122,41 @@ void BM_DenseLuFactorisation(benchmark::State& state) {
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_DenseLuFactorisation)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// One right-hand side through DenseLu: the blocked substitution (VectorX) against
+/// LAPACK dgetrs (a one-column MatrixX), both against streaming the factors once.
+void BM_SingleRhsSolve(benchmark::State& state) {
+  const auto n = state.range(0);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  core::MatrixX a(n, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < n; ++i) a(i, j) = u(rng) + (i == j ? 2.0 * core::kPi : 0.0);
+  const DenseLu lu(std::move(a));
+  const std::vector<double> stream(static_cast<std::size_t>(n * n), 1.0);
+  core::VectorX b = core::VectorX::Ones(n);
+  double blocked = 0.0, dgetrs = 0.0, streamed = 0.0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    core::VectorX x = b;
+    lu.solve_in_place(x);
+    blocked += seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    core::MatrixX y = b;
+    lu.solve_in_place(y);
+    dgetrs += seconds_since(t0);
+    streamed += stream_seconds(stream);
+    benchmark::DoNotOptimize(x.data());
+    benchmark::DoNotOptimize(y.data());
+  }
+  const auto runs = static_cast<double>(state.iterations());
+  state.counters["blocked_ms"] = blocked / runs * 1e3;
+  state.counters["dgetrs_ms"] = dgetrs / runs * 1e3;
+  state.counters["stream_ms"] = streamed / runs * 1e3;
+  state.counters["blocked_over_stream"] = blocked / streamed;
+  state.counters["dgetrs_over_stream"] = dgetrs / streamed;
+}
+BENCHMARK(BM_SingleRhsSolve)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Time step (back-substitution form and explicit Dirichlet-to-Neumann form) against the time to
 /// stream the N² LU factors once, measured here with a read of an array of the same size.
@@ -118,6 +201,92 @@ BENCHMARK(BM_TimeStepVersusBandwidth)
     ->Args({4000, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+/// Median wall time (s) of `steps` marcher steps.
+double median_step_seconds(FreeSurfaceMarcher& marcher, int steps) {
+  std::vector<double> times;
+  for (int k = 0; k < steps; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto next = marcher.compute();
+    benchmark::DoNotOptimize(next.elevation.data());
+    marcher.commit(std::move(next));
+    times.push_back(seconds_since(t0));
+  }
+  std::nth_element(times.begin(), times.begin() + steps / 2, times.end());
+  return times[static_cast<std::size_t>(steps / 2)];
+}
+
+/// The targets measured at N = 8000 (5 000 body + 3 000 free-surface panels, no symmetry,
+/// no body normal data), all in one run:
+///  - assembly and LU wall time (BoundaryProblem's own timers);
+///  - peak memory: growth of the peak resident set over the resident set before the construction
+///    (VmHWM reset first), divided by lu_storage_bytes(), for the BoundaryProblem alone and with
+///    the explicit Dirichlet-to-Neumann marcher added;
+///  - one time step, both forms (explicit N_f × N_f product; LU back-substitution), median of 20,
+///    against the best of 5 reads of an array as large as the LU factors (the bandwidth bound).
+void BM_Targets8000(benchmark::State& state) {
+  // Body: 100 azimuth × 50 polar = 5 000 panels; free surface: 30 rings × 100 sectors = 3 000.
+  Mesh m;
+  m.body = hemisphere_panels(HemisphereMeshOptions{1.0, 100, 50, false, MeshPart::full});
+  const double growth = 1.0 + 2.0 * core::kPi / 100.0;
+  m.free_surface = polar_free_surface_panels(
+      PolarFreeSurfaceOptions{1.0, std::pow(growth, 30.0), 100, 1.0, MeshPart::full});
+  for (auto _ : state) {
+    BoundaryProblemOptions options;
+    options.body_normal_data = false;
+    const bool peak_reset = reset_peak_memory();
+    const Resident before = resident_memory();
+    const BoundaryProblem problem(m.body, m.free_surface, Symmetry{}, options);
+    const Resident after_problem = resident_memory();
+    const double lu_bytes = problem.lu_storage_bytes();
+    const auto n = problem.num_body() + problem.num_free_surface();
+    state.counters["N"] = static_cast<double>(n);
+    state.counters["N_f"] = static_cast<double>(problem.num_free_surface());
+    state.counters["assembly_s"] = problem.assembly_seconds();
+    state.counters["lu_s"] = problem.factorisation_seconds();
+    state.counters["lu_MB"] = lu_bytes / 1e6;
+    state.counters["peak_reset_ok"] = peak_reset ? 1.0 : 0.0;
+    state.counters["peak_over_lu_problem"] = (after_problem.peak - before.current) / lu_bytes;
+    state.counters["held_over_lu_problem"] = (after_problem.current - before.current) / lu_bytes;
+
+    FreeSurfaceMarcherOptions marcher_options;
+    marcher_options.time_step = 0.01;
+    VectorX zeta = VectorX::Ones(problem.num_free_surface());
+    double explicit_step = 0.0;
+    {
+      reset_peak_memory();
+      auto t0 = std::chrono::steady_clock::now();
+      marcher_options.explicit_operator = true;
+      FreeSurfaceMarcher marcher(problem, marcher_options);
+      state.counters["explicit_setup_s"] = seconds_since(t0);
+      const Resident after_marcher = resident_memory();
+      state.counters["peak_over_lu_explicit"] = (after_marcher.peak - before.current) / lu_bytes;
+      state.counters["held_over_lu_explicit"] = (after_marcher.current - before.current) / lu_bytes;
+      marcher.initialize(zeta, VectorX::Zero(zeta.size()));
+      explicit_step = median_step_seconds(marcher, 20);
+    }
+    double lu_step = 0.0;
+    {
+      marcher_options.explicit_operator = false;
+      FreeSurfaceMarcher marcher(problem, marcher_options);
+      marcher.initialize(zeta, VectorX::Zero(zeta.size()));
+      lu_step = median_step_seconds(marcher, 20);
+    }
+    // Streaming the LU factors once: sum of an array of N² doubles, best of 5.
+    double stream = 1e300;
+    {
+      std::vector<double> a(static_cast<std::size_t>(n * n), 1.0);
+      for (int k = 0; k < 5; ++k) stream = std::min(stream, stream_seconds(a));
+      state.counters["bandwidth_GBps"] = static_cast<double>(a.size()) * 8.0 / stream * 1e-9;
+    }
+    state.counters["stream_lu_ms"] = stream * 1e3;
+    state.counters["step_explicit_ms"] = explicit_step * 1e3;
+    state.counters["step_lu_ms"] = lu_step * 1e3;
+    state.counters["explicit_over_stream"] = explicit_step / stream;
+    state.counters["lu_over_stream"] = lu_step / stream;
+  }
+}
+BENCHMARK(BM_Targets8000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 }  // namespace hydroflex::rankine
