@@ -136,6 +136,8 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       auto doc = hydroflex::io::CaseDocument::load(check_case);
       auto prepared = hydroflex::cases::prepare_case(doc);
       std::fputs(doc.resolved_text().c_str(), stdout);
+      // The kind's report (stability estimates, warnings) on stderr, before the verdict line.
+      for (const auto& line : prepared->check_report()) std::fprintf(stderr, "hydroflex: %s\n", line.c_str());
       std::fprintf(stderr, "hydroflex: %s is valid\n", check_case.c_str());
       return kExitSuccess;
     }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace {
@@ -143,6 +144,109 @@ TEST(Cli, MeshWritesVtuFilesAndHydrostatics) {
   }
   EXPECT_GE(vtu_files, 2U) << r.output;
   EXPECT_TRUE(std::filesystem::exists(out / "hydrostatics.json")) << r.output;
+}
+
+// ---- case: radiation (issue 6): `check` reports the stability estimate; bad input end to end ----
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
+  return n;
+}
+
+// A coarse hemisphere (16 × 4 body panels, 10 m free surface) that runs in a second.
+const std::string kCoarseRadiation =
+    "case: radiation\n"
+    "body: {shape: hemisphere, radius: 1.0}\n"
+    "dofs: [heave]\n"
+    "panels: {azimuth: 16, polar: 4}\n";
+
+TEST(Cli, CheckReportsTheRadiationStabilityEstimate) {
+  const auto path =
+      write_case("radiation_default.yaml",
+                 "case: radiation\nbody: {shape: hemisphere, radius: 1.0}\ndofs: [surge, heave]\n");
+  const auto r = run_cli("check " + path.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("free-surface stability estimate dt_max ~ c(alpha) sqrt(h/g)"), std::string::npos)
+      << r.output;
+  // Default Δt = 0.125·√(a/g) = 0.03991 s for a = 1 m (docs/user/radiation.md).
+  EXPECT_NE(r.output.find("time.time_step = 0.03991 s"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning:"), std::string::npos) << r.output;
+  EXPECT_LT(r.output.find("stability estimate"), r.output.find("is valid")) << r.output;
+}
+
+TEST(Cli, CheckWarnsOfATimeStepBeyondTheEstimateNamingKeyValueAndLimit) {
+  const auto path = write_case("radiation_big_step.yaml", kCoarseRadiation + "time: {time_step: 0.5}\n");
+  const auto r = run_cli("check " + path.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;  // a warning: the exact limit is known only at run time
+  EXPECT_NE(r.output.find("warning: time.time_step = 0.5 s is beyond the estimated stability limit"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("unless time.allow_unstable_time_step: true"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RadiationTimeStepBeyondTheLimitStopsWithKeyValueAndLimit) {
+  const auto path = write_case("radiation_unstable.yaml", kCoarseRadiation +
+                                                              "free_surface: {outer_radius: 10.0}\n"
+                                                              "time: {time_step: 0.5, duration: 10.0}\n");
+  const auto out = path.parent_path() / "radiation_unstable_out";
+  const auto r = run_cli("run " + path.string() + " -q -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("radiation_unstable.yaml: time.time_step: time step 0.500000 s is beyond the "
+                          "stability limit"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, RadiationForcedUnstableTimeStepWarnsWithTheLimit) {
+  const auto path = write_case("radiation_forced.yaml", kCoarseRadiation +
+                                                            "free_surface: {outer_radius: 10.0}\n"
+                                                            "time: {time_step: 0.5, duration: 5.5, "
+                                                            "allow_unstable_time_step: true}\n"
+                                                            "frequencies: [2.0]\n");
+  const auto out = path.parent_path() / "radiation_forced_out";
+  const auto r = run_cli("run " + path.string() + " -o " + out.string());
+  EXPECT_NE(r.output.find("is beyond the stability limit"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(forced: expect growth of the saw-tooth mode)"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RadiationFreeSurfaceTooSmallForTheLongestWaveWarns) {
+  // ω = 1 rad/s: λ = 2πg/ω² = 61.6 m against a beach of 0.6 × 20 m = 12 m.
+  const auto path =
+      write_case("radiation_small_fs.yaml", kCoarseRadiation +
+                                                "free_surface: {outer_radius: 20.0}\n"
+                                                "time: {duration: 2.0}\nfrequencies: [1.0, 3.0]\n");
+  const auto out = path.parent_path() / "radiation_small_fs_out";
+  const auto r = run_cli("run " + path.string() + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("the longest wave (omega = 1 rad/s, wavelength 61.64 m) exceeds 1.5 x the beach "
+                          "width 12 m"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("free_surface.outer_radius"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RadiationWritesFreeSurfaceSnapshotsAsAPvdSeries) {
+  const auto path = write_case("radiation_snapshots.yaml", kCoarseRadiation +
+                                                               "free_surface: {outer_radius: 10.0}\n"
+                                                               "time: {time_step: 0.05, duration: 1.0}\n"
+                                                               "frequencies: [2.0]\n"
+                                                               "output: {snapshot_interval: 0.25}\n");
+  const auto out = path.parent_path() / "radiation_snapshots_out";
+  std::filesystem::remove_all(out);
+  const auto r = run_cli("run " + path.string() + " -q -o " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(out / "free_surface" / "free_surface.pvd");
+  const std::string pvd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // t = 0, 0.25, …, 1.0: 5 snapshots of the heave impulse response.
+  EXPECT_EQ(count_of(pvd, "<DataSet"), 5U) << pvd;
+  EXPECT_NE(pvd.find("timestep=\"0.25\" group=\"\" part=\"0\" file=\"free_surface_000001.vtu\""),
+            std::string::npos)
+      << pvd;
+  EXPECT_TRUE(std::filesystem::exists(out / "free_surface" / "free_surface_000004.vtu"));
+  std::ifstream vtu(out / "free_surface" / "free_surface_000000.vtu");
+  const std::string first((std::istreambuf_iterator<char>(vtu)), std::istreambuf_iterator<char>());
+  EXPECT_NE(first.find("Name=\"elevation\""), std::string::npos);
 }
 
 TEST(Cli, PlotOfMissingResultsIsAnInputError) {

@@ -40,6 +40,9 @@ class PreparedRun {
   virtual ~PreparedRun() = default;
   /// Run and write results; throws core::NumericalError on NaN/divergence.
   virtual core::RunSummary run(const RunContext& context) = 0;
+  /// Lines `hydroflex check` prints after validating (to stderr, before "is valid"): estimates
+  /// worth knowing before a run, and warnings (lines starting with "warning:"). Cheap: no solve.
+  [[nodiscard]] virtual std::vector<std::string> check_report() const { return {}; }
 };
 
 /// Reads the kind's keys from the document (recording problems, filling defaults in the resolved

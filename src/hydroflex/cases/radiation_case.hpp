@@ -10,8 +10,25 @@
 #include <memory>
 
 #include "hydroflex/cases/case_kind.hpp"
+#include "hydroflex/rankine/hemisphere_radiation.hpp"
 
 namespace hydroflex::cases {
+
+/// Kring's stable Δt·√(g/h_x) of the undamped emplicit Euler scheme at zero speed (method.md §3.3
+/// table, F_h ≤ 1) for the aspect ratio α = h_x/h_y: 1.084, 0.965, 0.766 at α = 0.5, 1, 2,
+/// linear in between; 1.084 below α = 0.5 and 1.084/√α above 2 (the table's x ↔ y symmetry).
+[[nodiscard]] double kring_stability_coefficient(double aspect_ratio);
+
+/// Estimate of the free-surface stability limit of a hemisphere case, min over the polar rings of
+/// c(α)·√(h/g), h the radial panel size, α = radial/azimuthal size (`hydroflex check` prints it).
+struct StabilityEstimate {
+  double time_step = 0.0;     ///< s
+  double panel_size = 0.0;    ///< h of the ring that sets it, m
+  double aspect_ratio = 0.0;  ///< α of that ring
+  double coefficient = 0.0;   ///< c(α)
+};
+[[nodiscard]] StabilityEstimate estimate_free_surface_stability(
+    const rankine::HemisphereRadiationSettings& settings, double gravity);
 
 /// The kind's prepare function (case_kinds.cpp table).
 std::unique_ptr<PreparedRun> prepare_radiation(io::CaseDocument& doc, io::CaseNode root);

@@ -4,11 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/io/results_writer.hpp"
+#include "hydroflex/rankine/free_surface_marcher.hpp"
+#include "hydroflex/rankine/hemisphere_radiation.hpp"
 
 namespace hydroflex::cases {
 namespace {
@@ -93,6 +97,50 @@ time: {time_step: 0.5, duration: 10.0}
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("stability limit"), std::string::npos) << e.what();
   }
+}
+
+TEST(RadiationCase, KringStabilityCoefficientsFollowTheTable) {
+  // method.md §3.3 table (F_h ≤ 1): exact at the table points, linear in between.
+  EXPECT_DOUBLE_EQ(kring_stability_coefficient(0.5), 1.084);
+  EXPECT_DOUBLE_EQ(kring_stability_coefficient(1.0), 0.965);
+  EXPECT_DOUBLE_EQ(kring_stability_coefficient(2.0), 0.766);
+  EXPECT_DOUBLE_EQ(kring_stability_coefficient(0.75), 0.5 * (1.084 + 0.965));
+  EXPECT_DOUBLE_EQ(kring_stability_coefficient(1.5), 0.5 * (0.965 + 0.766));
+  // Outside: the finer direction sets the limit (c(1/α) = c(α)√α, which the table obeys to 4 digits).
+  EXPECT_DOUBLE_EQ(kring_stability_coefficient(0.35), 1.084);
+  EXPECT_DOUBLE_EQ(kring_stability_coefficient(4.0), 1.084 / 2.0);
+  EXPECT_NEAR(kring_stability_coefficient(0.5), kring_stability_coefficient(2.0) * std::sqrt(2.0), 1e-3);
+}
+
+// The estimate `hydroflex check` prints against the limit the run computes (2/√(gλ_max) of the
+// discrete Dirichlet-to-Neumann map) on a coarse hemisphere case with the default grading.
+TEST(RadiationCase, CheckStabilityEstimateAgainstTheRunTimeLimit) {
+  rankine::HemisphereRadiationSettings settings;
+  settings.num_azimuth = 16;
+  settings.num_polar = 4;
+  settings.free_surface_radius = 10.0;
+  const double g = core::kGravity;
+  const StabilityEstimate estimate = estimate_free_surface_stability(settings, g);
+  // The first ring sets it: radial size ≈ ratio·a·Δφ (the rings are stretched to end exactly at
+  // the outer radius: +5.5 % on these 20 rings, less on finer grids), c(α) = 1.084 below α = 0.5.
+  const double h = settings.radial_size_ratio * 2.0 * core::kPi / settings.num_azimuth;
+  EXPECT_NEAR(estimate.panel_size / h, 1.0, 0.07);
+  EXPECT_LT(estimate.aspect_ratio, 0.5);
+  EXPECT_NEAR(estimate.time_step, 1.084 * std::sqrt(estimate.panel_size / g), 1e-12);
+  const auto setup = rankine::hemisphere_radiation_setup(settings, g);
+  rankine::BoundaryProblemOptions options;
+  options.body_normal_data = false;
+  const rankine::BoundaryProblem memory(
+      setup.body, setup.free_surface,
+      rankine::Symmetry{rankine::Parity::even, rankine::Parity::even, rankine::Parity::none}, options);
+  const double exact = 2.0 / std::sqrt(g * rankine::dirichlet_to_neumann_spectral_radius(memory));
+  // Kring's table is for B-splines on a uniform grid; constant panels are less stiff (square grid:
+  // Δt√(g/h) = 1.090 against the table's 0.965, docs/validation.md), so the estimate must be on the
+  // safe side, and within 35 % of the exact limit to be of use.
+  EXPECT_LE(estimate.time_step, exact);
+  EXPECT_GT(estimate.time_step, 0.65 * exact) << estimate.time_step << " s vs " << exact << " s";
+  std::printf("check estimate %.5f s, run-time limit %.5f s (ratio %.3f)\n", estimate.time_step, exact,
+              estimate.time_step / exact);
 }
 
 }  // namespace
