@@ -1,0 +1,460 @@
+/// @file
+/// Time-domain diffraction at zero speed and the parity-group flow shared with the motion solver.
+#include "hydroflex/rankine/diffraction_solver.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <string>
+#include <utility>
+
+#include "hydroflex/core/error.hpp"
+#include "hydroflex/core/log.hpp"
+#include "hydroflex/rankine/hemisphere_mesh.hpp"
+#include "hydroflex/waves/airy_wave.hpp"
+
+namespace hydroflex::rankine {
+
+using core::kPi;
+
+namespace {
+
+constexpr double kQuarterCopies = 4.0;  // the stored quarter → the whole body
+
+/// The four reflections of the quarter about x = 0 and y = 0 as diagonal factors.
+constexpr std::array<std::array<double, 2>, 4> kReflections{
+    {{1.0, 1.0}, {-1.0, 1.0}, {1.0, -1.0}, {-1.0, -1.0}}};
+
+/// n_j of a rigid mode at a point with normal n (rotations about the origin).
+double mode_normal(RigidDof dof, const Vec3& point, const Vec3& normal) {
+  const auto j = static_cast<int>(dof);
+  if (j < 3) return normal[j];
+  return point.cross(normal)[j - 3];
+}
+
+double sign_of(Parity parity, double reflection) {
+  return reflection < 0.0 ? static_cast<double>(static_cast<int>(parity)) : 1.0;
+}
+
+}  // namespace
+
+void WaveRunOptions::validate() const {
+  std::vector<core::InputProblem> problems;
+  if (!(density > 0.0)) problems.push_back({"", 0, 0, "water.density", "expected > 0 kg/m3"});
+  if (!(gravity > 0.0)) problems.push_back({"", 0, 0, "water.gravity", "expected > 0 m/s2"});
+  if (!(time_step > 0.0))
+    problems.push_back({"", 0, 0, "time.time_step", fmt::format("expected > 0 s, found {}", time_step)});
+  if (!(amplitude >= 0.0))
+    problems.push_back({"", 0, 0, "waves.amplitude", fmt::format("expected >= 0 m, found {}", amplitude)});
+  if (!(ramp_periods >= 0.0))
+    problems.push_back(
+        {"", 0, 0, "waves.ramp_periods", fmt::format("expected >= 0 periods, found {}", ramp_periods)});
+  if (!(fit_periods >= 1.0))
+    problems.push_back(
+        {"", 0, 0, "waves.fit_periods", fmt::format("expected >= 1 period, found {}", fit_periods)});
+  for (const double w : frequencies) {
+    if (!(w > 0.0))
+      problems.push_back(
+          {"", 0, 0, "waves.frequencies", fmt::format("expected every omega > 0 rad/s, found {}", w)});
+  }
+  if (!problems.empty()) throw core::InputError(std::move(problems));
+}
+
+WaveRunOptions wave_run_options_from(const RadiationOptions& radiation) {
+  WaveRunOptions o;
+  o.density = radiation.density;
+  o.gravity = radiation.gravity;
+  o.time_step = radiation.time_step;
+  o.echo_time_constant = radiation.echo_time_constant;
+  o.beach = radiation.beach;
+  o.filter_rings = radiation.filter_rings;
+  o.filter_sectors = radiation.filter_sectors;
+  o.filter_interval = radiation.filter_interval;
+  o.boundary = radiation.boundary;
+  o.allow_unstable_time_step = radiation.allow_unstable_time_step;
+  o.vertical_step = radiation.vertical_step;
+  return o;
+}
+
+void warn_if_beyond_echo(const WaveRunOptions& options, double omega, double duration, const char* kind) {
+  if (options.echo_time_constant > 0.0 && duration > 0.9 * options.echo_time_constant / omega) {
+    core::warn(
+        "{}: the run at omega = {:.4g} rad/s lasts {:.4g} s, beyond 0.9 x the echo time {:.4g} s of the "
+        "graded "
+        "free-surface grid: expect a few % error (fewer periods, or a finer free_surface.radial_size_ratio)",
+        kind, omega, duration, options.echo_time_constant / omega);
+  }
+}
+
+RampValue wave_ramp(double time, double ramp_time) {
+  if (!(ramp_time > 0.0) || time >= ramp_time) return {1.0, 0.0};
+  if (time <= 0.0) return {0.0, 0.0};
+  const double s = kPi * time / ramp_time;
+  return {0.5 * (1.0 - std::cos(s)), 0.5 * kPi / ramp_time * std::sin(s)};
+}
+
+std::complex<double> harmonic_amplitude(const VectorX& samples, double time_step, double omega,
+                                        Eigen::Index first, Eigen::Index last) {
+  HYDROFLEX_VERIFY(first >= 0 && last < samples.size() && last - first >= 4, "harmonic fit window");
+  // a cos ωt + b sin ωt + c + d(t − t_mid): the linear term takes a slow drift (a free surge of a
+  // body without restoring) out of the harmonic part.
+  const double t_mid = 0.5 * static_cast<double>(first + last) * time_step;
+  Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
+  for (Eigen::Index i = first; i <= last; ++i) {
+    const double t = static_cast<double>(i) * time_step;
+    const Eigen::Vector4d basis(std::cos(omega * t), std::sin(omega * t), 1.0, t - t_mid);
+    normal += basis * basis.transpose();
+    rhs += basis * samples[i];
+  }
+  const Eigen::Vector4d c = normal.ldlt().solve(rhs);
+  return {c[0], -c[1]};
+}
+
+WaveRunSteps wave_run_steps(const WaveRunOptions& options, double omega) {
+  const double period = 2.0 * kPi / omega;
+  WaveRunSteps s;
+  s.fit_first = static_cast<Eigen::Index>(std::llround(options.ramp_periods * period / options.time_step));
+  const auto fit = static_cast<long long>(std::llround(options.fit_periods * period / options.time_step));
+  s.steps = s.fit_first + fit;
+  return s;
+}
+
+std::vector<DofGroup> group_dofs_by_parity(const std::vector<RigidDof>& dofs) {
+  std::map<std::pair<int, int>, std::vector<Eigen::Index>> groups;
+  for (std::size_t d = 0; d < dofs.size(); ++d) {
+    const auto parity = dof_parity(dofs[d]);
+    groups[{static_cast<int>(parity.x_plane), static_cast<int>(parity.y_plane)}].push_back(
+        static_cast<Eigen::Index>(d));
+  }
+  std::vector<DofGroup> result;
+  for (auto& [key, members] : groups)
+    result.push_back({DofParity{static_cast<Parity>(key.first), static_cast<Parity>(key.second)}, members});
+  return result;
+}
+
+double haskind_exciting_force(RigidDof dof, double damping, double omega, double density, double gravity) {
+  const double k = omega * omega / gravity;
+  switch (dof) {
+    case RigidDof::heave:
+      return std::sqrt(2.0 * density * gravity * gravity * damping / (omega * k));
+    case RigidDof::surge:
+    case RigidDof::sway:
+      return std::sqrt(4.0 * density * gravity * gravity * damping / (omega * k));
+    default:
+      throw core::InputError(
+          "", 0, "dofs",
+          fmt::format("the Haskind check is implemented for surge, sway and heave, not {}", dof_name(dof)));
+  }
+}
+
+// ----------------------------------------------------------------------------------------------
+// ParityGroupFlow
+
+struct ParityGroupFlow::Impl {
+  WaveRunOptions options;
+  std::unique_ptr<BoundaryProblem> memory;
+  std::unique_ptr<FreeSurfaceMarcher> marcher;
+  std::vector<VectorX> adjoint;         ///< u_j per group dof
+  MatrixX pattern_free_surface;         ///< r_p as columns (N_f × P)
+  MatrixX pattern_body_force;           ///< w_j·s_p (dofs × P)
+  std::vector<VectorX> vertical_local;  ///< ∂N_k/∂z on z = 0 (free-surface coefficients) per dof
+  /// Froude–Krylov integrals per frequency (unit amplitude, full body): columns P_c, P_s, Q_c, Q_s
+  /// with ∬p_FK n_j at ωt = 0 and π/2 and ∬φ_I n_j at ωt = 0 and π/2 (dofs × 4).
+  std::vector<MatrixX> froude_krylov;
+  Eigen::Index frequency = -1;
+  double omega = 0.0;
+  double ramp_time = 0.0;
+  double elevation_factor = 0.0;  ///< ρ g c
+
+  [[nodiscard]] double now() const { return marcher->time(); }
+  /// α_cos, α_sin and their rates at t (wave amplitude included).
+  [[nodiscard]] std::array<double, 4> amplitudes(double t) const {
+    const auto r = wave_ramp(t, ramp_time);
+    const double a = options.amplitude;
+    const double c = std::cos(omega * t), s = std::sin(omega * t);
+    return {-a * r.value * c, -a * r.value * s, -a * (r.rate * c - r.value * omega * s),
+            -a * (r.rate * s + r.value * omega * c)};
+  }
+};
+
+ParityGroupFlow::ParityGroupFlow(const std::vector<Panel>& body_quarter,
+                                 const std::vector<Panel>& free_surface_quarter, DofParity parity,
+                                 std::vector<RigidDof> dofs, const WaveRunOptions& options,
+                                 bool with_local_flow)
+    : impl_(std::make_unique<Impl>()), dofs_(std::move(dofs)) {
+  const auto start = std::chrono::steady_clock::now();
+  auto& m = *impl_;
+  m.options = options;
+  const auto nd = static_cast<Eigen::Index>(dofs_.size());
+  const auto nb = static_cast<Eigen::Index>(body_quarter.size());
+  const auto nf = static_cast<Eigen::Index>(free_surface_quarter.size());
+  const auto nw = static_cast<Eigen::Index>(options.frequencies.size());
+  m.elevation_factor = options.density * options.gravity * kQuarterCopies;
+
+  // Incident-wave body data of this parity group for every frequency (centroid values), and the
+  // Froude–Krylov integrals over the whole body.
+  MatrixX patterns_values = MatrixX::Zero(nb, 2 * nw);
+  m.froude_krylov.assign(static_cast<std::size_t>(nw), MatrixX::Zero(nd, 4));
+  for (Eigen::Index w = 0; w < nw; ++w) {
+    const double omega = options.frequencies[static_cast<std::size_t>(w)];
+    const waves::AiryWave wave(
+        waves::AiryWaveOptions{1.0, omega, options.heading, 0.0, 0.0, options.gravity});
+    const double quarter_period = 0.5 * kPi / omega;
+    for (Eigen::Index i = 0; i < nb; ++i) {
+      const Panel& p = body_quarter[static_cast<std::size_t>(i)];
+      for (const auto& r : kReflections) {
+        const Vec3 point(r[0] * p.centroid.x(), r[1] * p.centroid.y(), p.centroid.z());
+        const Vec3 normal(r[0] * p.normal.x(), r[1] * p.normal.y(), p.normal.z());
+        const double sign = sign_of(parity.x_plane, r[0]) * sign_of(parity.y_plane, r[1]);
+        const double a = wave.velocity(point, 0.0).dot(normal);
+        const double b = wave.velocity(point, quarter_period).dot(normal);
+        patterns_values(i, 2 * w) += 0.25 * sign * a;
+        patterns_values(i, 2 * w + 1) += 0.25 * sign * b;
+        for (Eigen::Index d = 0; d < nd; ++d) {
+          const double nj = mode_normal(dofs_[static_cast<std::size_t>(d)], point, normal) * p.area;
+          auto& fk = m.froude_krylov[static_cast<std::size_t>(w)];
+          fk(d, 0) += wave.dynamic_pressure(point, 0.0, options.density) * nj;
+          fk(d, 1) += wave.dynamic_pressure(point, quarter_period, options.density) * nj;
+          fk(d, 2) += wave.potential(point, 0.0) * nj;
+          fk(d, 3) += wave.potential(point, quarter_period) * nj;
+        }
+      }
+    }
+  }
+
+  // Memory problem with the patterns (coefficients of the body basis).
+  const Symmetry memory_symmetry{parity.x_plane, parity.y_plane, Parity::none};
+  BoundaryProblemOptions memory_options = options.boundary;
+  memory_options.body_normal_data = false;
+  {
+    // The patterns are basis coefficients, needed before assembly: convert the centroid values
+    // with a stand-alone basis of the kind the problem will build.
+    SurfaceBasis basis =
+        memory_options.basis == BasisKind::constant || !memory_options.body_grid
+            ? SurfaceBasis::constant(body_quarter)
+            : SurfaceBasis::bspline(body_quarter, *memory_options.body_grid, memory_symmetry);
+    MatrixX coefficients(nb, 2 * nw);
+    for (Eigen::Index p = 0; p < 2 * nw; ++p)
+      coefficients.col(p) = basis.coefficients_from_values(patterns_values.col(p));
+    memory_options.body_normal_patterns = coefficients;
+  }
+  m.memory =
+      std::make_unique<BoundaryProblem>(body_quarter, free_surface_quarter, memory_symmetry, memory_options);
+  unknowns_ = m.memory->num_body() + m.memory->num_free_surface();
+  const SurfaceBasis& body_basis = m.memory->body_basis();
+
+  std::vector<VectorX> weights;  // ∬ n_j B_c dS over the quarter
+  for (const auto dof : dofs_)
+    weights.push_back(body_basis.integration_weights(generalized_normal(body_quarter, dof)));
+  for (const auto& w : weights) m.adjoint.push_back(m.memory->adjoint_body_functional(w));
+  m.pattern_free_surface = MatrixX::Zero(nf, 2 * nw);
+  m.pattern_body_force = MatrixX::Zero(nd, 2 * nw);
+  for (Eigen::Index p = 0; p < 2 * nw; ++p) {
+    VectorX unit = VectorX::Zero(2 * nw);
+    unit[p] = 1.0;
+    const auto solution = m.memory->solve_patterns(unit, VectorX());
+    m.pattern_free_surface.col(p) = solution.free_surface_normal;
+    for (Eigen::Index d = 0; d < nd; ++d)
+      m.pattern_body_force(d, p) = weights[static_cast<std::size_t>(d)].dot(solution.body_potential);
+  }
+
+  // Local problem (φ = 0 on z = 0 by the odd z image): a0 and ∂N_k/∂z, as in compute_radiation.
+  added_mass_infinite_ = MatrixX::Zero(nd, nd);
+  if (with_local_flow) {
+    BoundaryProblemOptions local_options = options.boundary;
+    local_options.body_normal_data = true;
+    const BoundaryProblem local(body_quarter, {}, Symmetry{parity.x_plane, parity.y_plane, Parity::odd},
+                                local_options);
+    std::vector<VectorX> local_weights;
+    for (const auto dof : dofs_)
+      local_weights.push_back(local.body_basis().integration_weights(generalized_normal(body_quarter, dof)));
+    for (Eigen::Index k = 0; k < nd; ++k) {
+      const VectorX data = local.body_basis().coefficients_from_values(
+          generalized_normal(body_quarter, dofs_[static_cast<std::size_t>(k)]));
+      const VectorX potential = local.solve(data, VectorX()).body_potential;
+      for (Eigen::Index j = 0; j < nd; ++j)
+        added_mass_infinite_(j, k) =
+            options.density * kQuarterCopies * local_weights[static_cast<std::size_t>(j)].dot(potential);
+      VectorX dz(nf);
+      const double eps = options.vertical_step;
+#pragma omp parallel for schedule(dynamic, 8)
+      for (Eigen::Index i = 0; i < nf; ++i) {
+        Vec3 point = free_surface_quarter[static_cast<std::size_t>(i)].centroid;
+        point.z() = -eps;
+        dz[i] = -local.potential_at(point, potential, data, VectorX(), VectorX()) / eps;
+      }
+      m.vertical_local.push_back(m.memory->free_surface_basis().coefficients_from_values(dz));
+    }
+  }
+
+  FreeSurfaceMarcherOptions marcher_options{options.time_step, options.gravity,
+                                            options.beach,     options.allow_unstable_time_step,
+                                            std::nullopt,      options.filter_interval};
+  if (options.filter_rings > 0) {
+    // Quarter grid: sector 0 borders the plane y = 0, the last sector the plane x = 0.
+    marcher_options.filter_grid =
+        StructuredGrid{options.filter_rings, options.filter_sectors, parity.y_plane, parity.x_plane, false};
+  }
+  m.marcher = std::make_unique<FreeSurfaceMarcher>(*m.memory, marcher_options);
+  setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+ParityGroupFlow::~ParityGroupFlow() = default;
+
+void ParityGroupFlow::start(Eigen::Index frequency) {
+  auto& m = *impl_;
+  HYDROFLEX_VERIFY(frequency < static_cast<Eigen::Index>(m.options.frequencies.size()),
+                   "frequency index " << frequency);
+  m.frequency = frequency;
+  if (frequency >= 0) {
+    m.omega = m.options.frequencies[static_cast<std::size_t>(frequency)];
+    m.ramp_time = m.options.ramp_periods * 2.0 * kPi / m.omega;
+  } else {
+    m.omega = 0.0;
+    m.ramp_time = 0.0;
+  }
+  const Eigen::Index nf = m.memory->num_free_surface();
+  m.marcher->initialize(VectorX::Zero(nf), VectorX::Zero(nf));
+}
+
+double ParityGroupFlow::time() const { return impl_->now(); }
+long long ParityGroupFlow::step_index() const { return impl_->marcher->state().step; }
+double ParityGroupFlow::stable_time_step() const { return impl_->marcher->stable_time_step(); }
+
+VectorX ParityGroupFlow::froude_krylov_force() const {
+  const auto& m = *impl_;
+  const auto nd = static_cast<Eigen::Index>(dofs_.size());
+  VectorX f = VectorX::Zero(nd);
+  if (m.frequency < 0) return f;
+  const double t = m.now();
+  const auto r = wave_ramp(t, m.ramp_time);
+  const double c = std::cos(m.omega * t), s = std::sin(m.omega * t);
+  const auto& fk = m.froude_krylov[static_cast<std::size_t>(m.frequency)];
+  // −ρ∬∂_t(Rφ_I) n_j = R ∬p_FK n_j − ρṘ∬φ_I n_j.
+  for (Eigen::Index d = 0; d < nd; ++d) {
+    f[d] = m.options.amplitude * (r.value * (c * fk(d, 0) + s * fk(d, 1)) -
+                                  m.options.density * r.rate * (c * fk(d, 2) + s * fk(d, 3)));
+  }
+  return f;
+}
+
+VectorX ParityGroupFlow::force() const {
+  const auto& m = *impl_;
+  const auto nd = static_cast<Eigen::Index>(dofs_.size());
+  const VectorX& zeta = m.marcher->state().elevation;
+  VectorX f = froude_krylov_force();
+  for (Eigen::Index d = 0; d < nd; ++d)
+    f[d] += m.elevation_factor * m.adjoint[static_cast<std::size_t>(d)].dot(zeta);
+  if (m.frequency >= 0) {
+    const auto a = m.amplitudes(m.now());
+    const Eigen::Index p = 2 * m.frequency;
+    for (Eigen::Index d = 0; d < nd; ++d) {
+      f[d] -= m.options.density * kQuarterCopies *
+              (a[2] * m.pattern_body_force(d, p) + a[3] * m.pattern_body_force(d, p + 1));
+    }
+  }
+  return f;
+}
+
+void ParityGroupFlow::step(const VectorX& velocity) {
+  auto& m = *impl_;
+  VectorX source;
+  if (m.frequency >= 0) {
+    const auto a = m.amplitudes(m.now() + 0.5 * m.options.time_step);
+    const Eigen::Index p = 2 * m.frequency;
+    source = a[0] * m.pattern_free_surface.col(p) + a[1] * m.pattern_free_surface.col(p + 1);
+  }
+  if (velocity.size() > 0) {
+    HYDROFLEX_VERIFY(velocity.size() == static_cast<Eigen::Index>(m.vertical_local.size()),
+                     "velocity of " << velocity.size() << " dofs without the local flow of each");
+    if (source.size() == 0) source = VectorX::Zero(m.memory->num_free_surface());
+    for (Eigen::Index k = 0; k < velocity.size(); ++k)
+      source += velocity[k] * m.vertical_local[static_cast<std::size_t>(k)];
+  }
+  m.marcher->commit(m.marcher->compute(source));
+}
+
+// ----------------------------------------------------------------------------------------------
+// compute_diffraction
+
+DiffractionResult compute_diffraction(const std::vector<Panel>& body_quarter,
+                                      const std::vector<Panel>& free_surface_quarter,
+                                      const DiffractionOptions& options) {
+  options.validate();
+  if (options.dofs.empty()) throw core::InputError("", 0, "dofs", "expected at least one dof");
+  if (options.frequencies.empty())
+    throw core::InputError("", 0, "waves.frequencies", "expected at least one frequency");
+  if (!(options.amplitude > 0.0))
+    throw core::InputError("", 0, "waves.amplitude",
+                           fmt::format("expected a wave amplitude > 0 m, found {}", options.amplitude));
+  validate_body_panels(body_quarter, kQuarterCopies);
+  for (const auto& p : body_quarter) {
+    for (int k = 0; k < p.num_vertices; ++k) {
+      const Vec3& v = p.vertices[static_cast<std::size_t>(k)];
+      if (v.x() < -1e-9 || v.y() < -1e-9) {
+        throw core::InputError("", 0, "body",
+                               "diffraction needs the quarter x >= 0, y >= 0 of a doubly symmetric body");
+      }
+    }
+  }
+  const auto nd = static_cast<Eigen::Index>(options.dofs.size());
+  const auto nw = static_cast<Eigen::Index>(options.frequencies.size());
+  DiffractionResult result;
+  result.dofs = options.dofs;
+  result.frequencies = Eigen::Map<const VectorX>(options.frequencies.data(), nw);
+  result.exciting_force.assign(static_cast<std::size_t>(nw),
+                               std::vector<std::complex<double>>(static_cast<std::size_t>(nd)));
+  result.froude_krylov_force = result.exciting_force;
+  result.force_series.assign(static_cast<std::size_t>(nd), VectorX());
+  result.stable_time_step = 1e300;
+  for (Eigen::Index w = 0; w < nw; ++w) {
+    const double omega = result.frequencies[w];
+    const auto s = wave_run_steps(options, omega);
+    warn_if_beyond_echo(options, omega, static_cast<double>(s.steps) * options.time_step, "diffraction");
+  }
+
+  for (const auto& group : group_dofs_by_parity(options.dofs)) {
+    std::vector<RigidDof> dofs;
+    for (const auto d : group.members) dofs.push_back(options.dofs[static_cast<std::size_t>(d)]);
+    ParityGroupFlow flow(body_quarter, free_surface_quarter, group.parity, dofs, options, false);
+    result.setup_seconds += flow.setup_seconds();
+    result.unknowns = std::max(result.unknowns, flow.unknowns());
+    result.stable_time_step = std::min(result.stable_time_step, flow.stable_time_step());
+    const auto march_start = std::chrono::steady_clock::now();
+    for (Eigen::Index w = 0; w < nw; ++w) {
+      const double omega = result.frequencies[w];
+      const auto s = wave_run_steps(options, omega);
+      const auto ng = static_cast<Eigen::Index>(dofs.size());
+      MatrixX total(ng, s.steps + 1), fk(ng, s.steps + 1);
+      flow.start(w);
+      for (long long n = 0; n <= s.steps; ++n) {
+        total.col(n) = flow.force();
+        fk.col(n) = flow.froude_krylov_force();
+        if (n < s.steps) flow.step(VectorX());
+      }
+      result.steps += s.steps;
+      for (Eigen::Index d = 0; d < ng; ++d) {
+        const auto j = static_cast<std::size_t>(group.members[static_cast<std::size_t>(d)]);
+        const VectorX series = total.row(d).transpose();
+        const VectorX fk_series = fk.row(d).transpose();
+        result.exciting_force[static_cast<std::size_t>(w)][j] =
+            harmonic_amplitude(series, options.time_step, omega, s.fit_first, s.steps) / options.amplitude;
+        result.froude_krylov_force[static_cast<std::size_t>(w)][j] =
+            harmonic_amplitude(fk_series, options.time_step, omega, s.fit_first, s.steps) / options.amplitude;
+        if (w == nw - 1) result.force_series[j] = series;
+      }
+    }
+    result.marching_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - march_start).count();
+  }
+  const auto last = wave_run_steps(options, result.frequencies[nw - 1]);
+  result.times = VectorX::LinSpaced(last.steps + 1, 0.0, static_cast<double>(last.steps) * options.time_step);
+  return result;
+}
+
+}  // namespace hydroflex::rankine

@@ -1,0 +1,166 @@
+/// @file
+/// Diffraction at zero speed in the time domain: a fixed, doubly symmetric body in a regular
+/// incident Airy wave (deep water), and the parity-group flow that the free-body motion solver
+/// (motion_solver.hpp) shares. Decomposition of method.md §3.1: ψ = φ_I + ψ_d, ζ = ζ_I + ζ_d.
+///
+///  - Body condition of the disturbance: ∂ψ_d/∂n = −R(t) ∂φ_I/∂n (n out of the fluid), with
+///    ∂φ_I/∂n = cos ωt · a(x) + sin ωt · b(x) (unit wave amplitude) and the ramp R(t) below.
+///  - Free surface, homogeneous and damped by the beach (disturbance only):
+///      ζ_d,t = ψ_d,z − 2νζ_d + (ν²/g)ψ_d (+ φ_z of a moving body),   ψ_d,t = −gζ_d.
+///    ψ_d,z = M ψ_d + Σ_p α_p(t) r_p, M the Dirichlet-to-Neumann matrix and r_p the free-surface
+///    response to body pattern p (computed once).
+///  - Exciting force F_j = −ρ∬ ∂_t(Rφ_I + ψ_d) n_j dS. On the body ψ_d,t is the adjoint functional
+///    of the free-surface data ψ_d,t = −gζ_d plus Σ_p α̇_p s_p, s_p the body potential of pattern p:
+///      F_j = ρ g c (u_j·ζ_d) − ρ c Σ_p α̇_p (w_j·s_p) + R F_FK,j − ρ Ṙ ∬ φ_I n_j dS,
+///    c the number of copies of the stored quarter, w_j the force weights, u_j the adjoint vector.
+///  - Ramp R(t) = ½(1 − cos(πt/T_r)) for t < T_r = ramp_periods·2π/ω, 1 after.
+///  - Complex amplitude by a least-squares fit of a cos ωt + b sin ωt + c + d·t over fit_periods whole
+///    periods after the ramp; convention F_j(t) = Re[X_j e^{iωt}] with the incident crest at the
+///    origin ζ_I(0, 0, t) = A cos ωt, so arg X_j is the lead of the force over the crest.
+///
+/// a and b are split into their parts of each parity about x = 0 and y = 0 (f_group(x) = ¼ Σ over
+/// the four reflections R of parity(R)·f(Rx), evaluated on the stored quarter); each parity group
+/// has its own memory problem with the patterns [a_group, b_group] of every frequency.
+#pragma once
+
+#include <complex>
+#include <memory>
+#include <vector>
+
+#include "hydroflex/rankine/free_surface_marcher.hpp"
+#include "hydroflex/rankine/radiation_solver.hpp"
+#include "hydroflex/rankine/rigid_modes.hpp"
+
+namespace hydroflex::rankine {
+
+/// Settings shared by the diffraction and the motion runs.
+struct WaveRunOptions {
+  double density = core::kSeawaterDensity;  ///< kg/m³
+  double gravity = core::kGravity;          ///< m/s²
+  double time_step = 0.05;                  ///< s
+  double amplitude = 1.0;                   ///< incident-wave amplitude A, m
+  double heading = 0.0;                     ///< χ, rad, direction of propagation from +x
+  std::vector<double> frequencies;          ///< ω, rad/s (one run each)
+  double ramp_periods = 3.0;                ///< length of the ramp R(t), wave periods
+  double fit_periods = 4.0;                 ///< fit window after the ramp, whole wave periods
+  /// Echo time constant of the graded free-surface grid (RadiationOptions::echo_time_constant):
+  /// a run longer than 0.9·constant/ω gives a warning (0: no check).
+  double echo_time_constant = 0.0;
+  BeachOptions beach;
+  int filter_rings = 0;  ///< rings × sectors of the quarter free-surface grid (0: no filter)
+  int filter_sectors = 0;
+  int filter_interval = 20;
+  BoundaryProblemOptions boundary;
+  bool allow_unstable_time_step = false;
+  /// Step for ∂N/∂z on z = 0 of the local problem (as in RadiationOptions), m.
+  double vertical_step = 1e-4;
+
+  void validate() const;
+};
+
+/// The free-surface settings of a radiation setup (time step, beach, filter, echo constant,
+/// boundary options, gravity, density) as wave-run settings (e.g. from hemisphere_radiation_setup).
+[[nodiscard]] WaveRunOptions wave_run_options_from(const RadiationOptions& radiation);
+
+/// A warning when a run of `duration` s at ω outlasts 0.9 × the grid's echo time (see
+/// WaveRunOptions::echo_time_constant); `kind` starts the message.
+void warn_if_beyond_echo(const WaveRunOptions& options, double omega, double duration, const char* kind);
+
+/// R(t) and Ṙ(t) of the ramp over `ramp_time` (≤ 0: no ramp).
+struct RampValue {
+  double value = 1.0;
+  double rate = 0.0;
+};
+[[nodiscard]] RampValue wave_ramp(double time, double ramp_time);
+
+/// Least-squares fit of samples[i] ≈ a cos ωt_i + b sin ωt_i + c + d·t_i over t_i = first..last (inclusive)
+/// indices, t_i = i·Δt; returns X = a − ib, so that the harmonic part is Re[X e^{iωt}].
+[[nodiscard]] std::complex<double> harmonic_amplitude(const VectorX& samples, double time_step, double omega,
+                                                      Eigen::Index first, Eigen::Index last);
+
+/// Number of steps of one wave run at ω and the first sample of its fit window.
+struct WaveRunSteps {
+  long long steps = 0;
+  Eigen::Index fit_first = 0;
+};
+[[nodiscard]] WaveRunSteps wave_run_steps(const WaveRunOptions& options, double omega);
+
+/// The flow of one parity group on the stored quarter: the memory problem with the incident-wave
+/// patterns of every frequency, its free-surface marcher, and (optional) the local problem of the
+/// group's dofs for a moving body (a0 and ∂N_k/∂z on z = 0, radiation_solver.hpp).
+class ParityGroupFlow {
+ public:
+  ParityGroupFlow(const std::vector<Panel>& body_quarter, const std::vector<Panel>& free_surface_quarter,
+                  DofParity parity, std::vector<RigidDof> dofs, const WaveRunOptions& options,
+                  bool with_local_flow);
+  ~ParityGroupFlow();
+  ParityGroupFlow(const ParityGroupFlow&) = delete;
+  ParityGroupFlow& operator=(const ParityGroupFlow&) = delete;
+
+  [[nodiscard]] const std::vector<RigidDof>& dofs() const { return dofs_; }
+  /// Calm disturbance at t = 0 with the wave of frequency index `frequency` (or none when
+  /// `frequency` is negative: free motion only).
+  void start(Eigen::Index frequency);
+  [[nodiscard]] double time() const;
+  [[nodiscard]] long long step_index() const;
+  /// Fluid force on the group dofs at the current t_n without the local part −a0 q̈: memory
+  /// (ρgc u·ζ), the diffraction body-data term and the ramped Froude–Krylov force.
+  [[nodiscard]] VectorX force() const;
+  /// Only the incident-wave part of force() (ramped Froude–Krylov), for diagnostics.
+  [[nodiscard]] VectorX froude_krylov_force() const;
+  /// One step of the free surface; `velocity` are the group dofs' q̇ at t_{n+½} (empty: fixed body).
+  void step(const VectorX& velocity);
+  /// a0 of the group dofs (zero without the local flow).
+  [[nodiscard]] const MatrixX& added_mass_infinite() const { return added_mass_infinite_; }
+  [[nodiscard]] double stable_time_step() const;
+  [[nodiscard]] long long unknowns() const { return unknowns_; }
+  [[nodiscard]] double setup_seconds() const { return setup_seconds_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<RigidDof> dofs_;
+  MatrixX added_mass_infinite_;
+  long long unknowns_ = 0;
+  double setup_seconds_ = 0.0;
+};
+
+/// The parity groups of a dof list (dof indices per group, ordered as std::map keys).
+struct DofGroup {
+  DofParity parity;
+  std::vector<Eigen::Index> members;  ///< indices into the dof list
+};
+[[nodiscard]] std::vector<DofGroup> group_dofs_by_parity(const std::vector<RigidDof>& dofs);
+
+struct DiffractionOptions : WaveRunOptions {
+  std::vector<RigidDof> dofs{RigidDof::surge, RigidDof::heave};
+};
+
+struct DiffractionResult {
+  std::vector<RigidDof> dofs;
+  VectorX frequencies;  ///< ω, rad/s
+  /// X_j per unit wave amplitude (N/m, N m/m), per frequency × dof, convention above.
+  std::vector<std::vector<std::complex<double>>> exciting_force;
+  /// Froude–Krylov part alone (same convention), per frequency × dof.
+  std::vector<std::vector<std::complex<double>>> froude_krylov_force;
+  VectorX times;                      ///< t of the last frequency's run, s
+  std::vector<VectorX> force_series;  ///< F_j(t) of the last frequency (per dof, wave amplitude A)
+  double stable_time_step = 0.0;
+  long long steps = 0;
+  long long unknowns = 0;
+  double setup_seconds = 0.0;
+  double marching_seconds = 0.0;
+};
+
+/// Quarter meshes (x ≥ 0, y ≥ 0) of a doubly symmetric body and its free surface.
+[[nodiscard]] DiffractionResult compute_diffraction(const std::vector<Panel>& body_quarter,
+                                                    const std::vector<Panel>& free_surface_quarter,
+                                                    const DiffractionOptions& options);
+
+/// Haskind relation in deep water for an axisymmetric body (unit wave amplitude; Newman 1977
+/// §6.18, B_jj = k/(8πρgV_g)∫|X_j(β)|²dβ with V_g = g/2ω): heave B33 = ωk|X3|²/(2ρg²), surge and
+/// sway B11 = ωk|X1|²/(4ρg²) (|X1(β)| = |X1(0)| |cos β|). Returns |X| from B for `dof`.
+[[nodiscard]] double haskind_exciting_force(RigidDof dof, double damping, double omega, double density,
+                                            double gravity);
+
+}  // namespace hydroflex::rankine

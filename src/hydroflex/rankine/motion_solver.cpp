@@ -1,0 +1,243 @@
+/// @file
+/// Time-domain free rigid-body motions coupled with the Rankine free surface.
+#include "hydroflex/rankine/motion_solver.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "hydroflex/core/error.hpp"
+#include "hydroflex/core/log.hpp"
+#include "hydroflex/rankine/hemisphere_mesh.hpp"
+
+namespace hydroflex::rankine {
+
+using core::kPi;
+
+MatrixX rigid_mass_matrix(double mass, const Vec3& cog, const Vec3& radii_of_gyration) {
+  MatrixX m = MatrixX::Zero(6, 6);
+  Eigen::Matrix3d cross;  // [x_G]×
+  cross << 0.0, -cog.z(), cog.y(), cog.z(), 0.0, -cog.x(), -cog.y(), cog.x(), 0.0;
+  m.topLeftCorner(3, 3) = mass * Eigen::Matrix3d::Identity();
+  // Momentum m(v + ω × x_G) = m(v − [x_G]× ω).
+  m.topRightCorner(3, 3) = -mass * cross;
+  m.bottomLeftCorner(3, 3) = mass * cross;
+  const Eigen::Matrix3d inertia_cog = mass * radii_of_gyration.cwiseAbs2().asDiagonal();
+  m.bottomRightCorner(3, 3) =
+      inertia_cog + mass * (cog.squaredNorm() * Eigen::Matrix3d::Identity() - cog * cog.transpose());
+  return m;
+}
+
+MatrixX hemisphere_restoring(double radius, double density, double gravity, double mass, double cog_z) {
+  const double a = radius;
+  MatrixX c = MatrixX::Zero(6, 6);
+  const double volume = 2.0 / 3.0 * kPi * a * a * a;
+  c(2, 2) = density * gravity * kPi * a * a;
+  const double rotation =
+      density * gravity * (0.25 * kPi * std::pow(a, 4) + volume * (-3.0 * a / 8.0)) - mass * gravity * cog_z;
+  c(3, 3) = rotation;
+  c(4, 4) = rotation;
+  return c;
+}
+
+DecayAnalysis analyse_decay(const VectorX& record, double time_step, int cycles) {
+  std::vector<double> crossings, peaks;
+  for (Eigen::Index i = 1; i < record.size(); ++i) {
+    if (record[i - 1] < 0.0 && record[i] >= 0.0)
+      crossings.push_back(time_step * (static_cast<double>(i) - record[i] / (record[i] - record[i - 1])));
+    if (i + 1 < record.size() && record[i] > record[i - 1] && record[i] >= record[i + 1] && record[i] > 0.0 &&
+        !crossings.empty()) {
+      // Parabola through the three samples.
+      const double ym = record[i - 1], y0 = record[i], yp = record[i + 1];
+      const double den = ym - 2.0 * y0 + yp;
+      peaks.push_back(den < 0.0 ? y0 - 0.125 * (yp - ym) * (yp - ym) / den : y0);
+    }
+  }
+  DecayAnalysis a;
+  const int n =
+      std::min({cycles, static_cast<int>(crossings.size()) - 1, static_cast<int>(peaks.size()) - 1});
+  if (n < 1) return a;
+  a.cycles = n;
+  a.period = (crossings[static_cast<std::size_t>(n)] - crossings[0]) / n;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i)
+    sum += std::log(peaks[static_cast<std::size_t>(i)] / peaks[static_cast<std::size_t>(i + 1)]);
+  a.log_decrement = sum / n;
+  return a;
+}
+
+namespace {
+
+/// Runs one parity group over `steps` steps from q(0) = q0, q̇(0) = 0 with the wave of frequency
+/// index `frequency` (negative: none); fills motion and velocity (group dofs × steps + 1).
+void run_group(ParityGroupFlow& flow, const MatrixX& lhs, const MatrixX& stiffness, Eigen::Index frequency,
+               const VectorX& q0, long long steps, double dt, MatrixX& motion, MatrixX& velocity) {
+  const Eigen::PartialPivLU<MatrixX> inertia(lhs);
+  flow.start(frequency);
+  VectorX q = q0;
+  VectorX v = VectorX::Zero(q0.size());
+  VectorX acc = inertia.solve(flow.force() - stiffness * q);
+  motion.resize(q0.size(), steps + 1);
+  velocity.resize(q0.size(), steps + 1);
+  for (long long n = 0;; ++n) {
+    motion.col(n) = q;
+    velocity.col(n) = v;
+    if (n == steps) break;
+    const VectorX v_half = v + 0.5 * dt * acc;
+    q += dt * v_half;
+    flow.step(v_half);
+    acc = inertia.solve(flow.force() - stiffness * q);
+    v = v_half + 0.5 * dt * acc;
+    if (!q.allFinite())
+      throw core::NumericalError(
+          fmt::format("motions: body motion is not finite at t = {:.4g} s", flow.time()));
+  }
+}
+
+}  // namespace
+
+MotionResult compute_motions(const std::vector<Panel>& body_quarter,
+                             const std::vector<Panel>& free_surface_quarter, const MotionOptions& options) {
+  options.validate();
+  if (options.dofs.empty()) throw core::InputError("", 0, "dofs", "expected at least one dof");
+  std::vector<core::InputProblem> problems;
+  const auto check_matrix = [&](const MatrixX& m, const char* key) {
+    if (m.rows() != 6 || m.cols() != 6 || !m.allFinite())
+      problems.push_back({"", 0, 0, key, "expected a finite 6 x 6 matrix"});
+  };
+  check_matrix(options.body.mass, "mass");
+  check_matrix(options.body.restoring, "restoring");
+  check_matrix(options.body.springs, "springs");
+  if (!problems.empty()) throw core::InputError(std::move(problems));
+  // Couplings across parity groups (e.g. a centre of gravity off the z axis) are not supported.
+  for (std::size_t i = 0; i < 6; ++i) {
+    for (std::size_t j = 0; j < 6; ++j) {
+      const auto pi = dof_parity(static_cast<RigidDof>(i)), pj = dof_parity(static_cast<RigidDof>(j));
+      if (pi.x_plane == pj.x_plane && pi.y_plane == pj.y_plane) continue;
+      const auto a = static_cast<Eigen::Index>(i), b = static_cast<Eigen::Index>(j);
+      if (options.body.mass(a, b) != 0.0 || options.body.restoring(a, b) != 0.0 ||
+          options.body.springs(a, b) != 0.0) {
+        throw core::InputError(
+            "", 0, "mass.cog",
+            fmt::format(
+                "the body must be symmetric about x = 0 and y = 0: found a coupling between {} and {} "
+                "(centre of gravity off the z axis?)",
+                dof_name(static_cast<RigidDof>(i)), dof_name(static_cast<RigidDof>(j))));
+      }
+    }
+  }
+  if (options.decay) {
+    bool listed = false;
+    for (const auto d : options.dofs) listed = listed || d == options.decay->dof;
+    if (!listed)
+      throw core::InputError(
+          "", 0, "decay.dof",
+          fmt::format("expected one of the listed dofs, found {}", dof_name(options.decay->dof)));
+    if (!(options.decay->duration > 10.0 * options.time_step))
+      throw core::InputError("", 0, "time.duration", "expected a decay longer than 10 time steps");
+  } else {
+    if (options.frequencies.empty())
+      throw core::InputError("", 0, "waves.frequencies", "expected at least one frequency (or a decay)");
+    if (!(options.amplitude > 0.0))
+      throw core::InputError("", 0, "waves.amplitude",
+                             fmt::format("expected a wave amplitude > 0 m, found {}", options.amplitude));
+  }
+  validate_body_panels(body_quarter, 4.0);
+
+  const auto nd = static_cast<Eigen::Index>(options.dofs.size());
+  const auto nw = options.decay ? Eigen::Index{0} : static_cast<Eigen::Index>(options.frequencies.size());
+  MotionResult result;
+  result.dofs = options.dofs;
+  result.frequencies =
+      nw > 0 ? VectorX(Eigen::Map<const VectorX>(options.frequencies.data(), nw)) : VectorX();
+  result.rao.assign(static_cast<std::size_t>(nw),
+                    std::vector<std::complex<double>>(static_cast<std::size_t>(nd)));
+  result.added_mass_infinite = MatrixX::Zero(nd, nd);
+  result.stable_time_step = 1e300;
+  const long long stored_steps = options.decay ? std::llround(options.decay->duration / options.time_step)
+                                               : wave_run_steps(options, options.frequencies.back()).steps;
+  result.times =
+      VectorX::LinSpaced(stored_steps + 1, 0.0, static_cast<double>(stored_steps) * options.time_step);
+  result.motion.assign(static_cast<std::size_t>(nd), VectorX::Zero(stored_steps + 1));
+  result.velocity = result.motion;
+
+  WaveRunOptions wave_options = options;
+  if (options.decay) wave_options.frequencies.clear();
+  const auto groups = group_dofs_by_parity(options.dofs);
+  for (const auto& group : groups) {
+    std::vector<RigidDof> dofs;
+    std::vector<Eigen::Index> index;  // into 0..5
+    for (const auto d : group.members) {
+      dofs.push_back(options.dofs[static_cast<std::size_t>(d)]);
+      index.push_back(static_cast<Eigen::Index>(dofs.back()));
+    }
+    const auto ng = static_cast<Eigen::Index>(dofs.size());
+    VectorX q0 = VectorX::Zero(ng);
+    bool active = !options.decay;
+    for (Eigen::Index k = 0; k < ng; ++k) {
+      if (options.decay && dofs[static_cast<std::size_t>(k)] == options.decay->dof) {
+        q0[k] = options.decay->initial;
+        active = true;
+      }
+    }
+    if (!active) continue;  // a decay leaves the other groups at rest
+    ParityGroupFlow flow(body_quarter, free_surface_quarter, group.parity, dofs, wave_options, true);
+    result.setup_seconds += flow.setup_seconds();
+    result.unknowns = std::max(result.unknowns, flow.unknowns());
+    result.stable_time_step = std::min(result.stable_time_step, flow.stable_time_step());
+    MatrixX mass(ng, ng), stiffness(ng, ng);
+    for (Eigen::Index a = 0; a < ng; ++a) {
+      for (Eigen::Index b = 0; b < ng; ++b) {
+        mass(a, b) =
+            options.body.mass(index[static_cast<std::size_t>(a)], index[static_cast<std::size_t>(b)]);
+        stiffness(a, b) =
+            options.body.restoring(index[static_cast<std::size_t>(a)], index[static_cast<std::size_t>(b)]) +
+            options.body.springs(index[static_cast<std::size_t>(a)], index[static_cast<std::size_t>(b)]);
+      }
+    }
+    const MatrixX lhs = mass + flow.added_mass_infinite();
+    for (Eigen::Index a = 0; a < ng; ++a) {
+      for (Eigen::Index b = 0; b < ng; ++b)
+        result.added_mass_infinite(group.members[static_cast<std::size_t>(a)],
+                                   group.members[static_cast<std::size_t>(b)]) =
+            flow.added_mass_infinite()(a, b);
+    }
+    const auto march_start = std::chrono::steady_clock::now();
+    MatrixX motion, velocity;
+    const auto store = [&]() {
+      for (Eigen::Index k = 0; k < ng; ++k) {
+        const auto j = static_cast<std::size_t>(group.members[static_cast<std::size_t>(k)]);
+        result.motion[j] = motion.row(k).transpose();
+        result.velocity[j] = velocity.row(k).transpose();
+      }
+    };
+    if (options.decay) {
+      run_group(flow, lhs, stiffness, -1, q0, stored_steps, options.time_step, motion, velocity);
+      result.steps += stored_steps;
+      store();
+    } else {
+      for (Eigen::Index w = 0; w < nw; ++w) {
+        const double omega = result.frequencies[w];
+        const auto s = wave_run_steps(options, omega);
+        if (&group == &groups.front())
+          warn_if_beyond_echo(options, omega, static_cast<double>(s.steps) * options.time_step, "motions");
+        run_group(flow, lhs, stiffness, w, q0, s.steps, options.time_step, motion, velocity);
+        result.steps += s.steps;
+        for (Eigen::Index k = 0; k < ng; ++k) {
+          const auto j = static_cast<std::size_t>(group.members[static_cast<std::size_t>(k)]);
+          const VectorX series = motion.row(k).transpose();
+          result.rao[static_cast<std::size_t>(w)][j] =
+              harmonic_amplitude(series, options.time_step, omega, s.fit_first, s.steps) / options.amplitude;
+        }
+        if (w == nw - 1) store();
+      }
+    }
+    result.marching_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - march_start).count();
+  }
+  return result;
+}
+
+}  // namespace hydroflex::rankine

@@ -1,0 +1,92 @@
+/// @file
+/// Free rigid-body motions at zero speed in the time domain, directly coupled with the Rankine
+/// free surface (method.md §3.1; Kring 1994 eq. 2.3 with b0 = c0 = 0 at U = 0):
+///
+///   (M + a0) q̈ = −(C + K_s) q + F_memory + F_exciting
+///
+///  - a0 from the local problem (φ = 0 on z = 0), on the left-hand side.
+///  - The local flow φ = Σ N_k q̇_k lifts the free surface: ζ_t = ψ_z + Σ_k q̇_k ∂N_k/∂z (the same
+///    ∂N_k/∂z that compute_radiation uses as the impulse's initial elevation); ∂ψ/∂n on the body
+///    holds only the incident-wave data (−∂φ_I/∂n), the q̇ part is the local flow's.
+///  - F_memory + F_exciting = ρgc u_j·ζ − ρc Σ_p α̇_p (w_j·s_p) + F_FK (ParityGroupFlow::force):
+///    ζ holds the diffracted and the radiated waves together.
+///
+/// Time scheme: velocity Verlet with a0 on the left, staggered like the free surface (ζ at t_n,
+/// ψ at t_{n+½}): v^{n+½} = v^n + ½Δt q̈^n; q^{n+1} = q^n + Δt v^{n+½}; the free-surface step uses
+/// v^{n+½} in its kinematic condition; q̈^{n+1} from the force at t_{n+1} (ζ^{n+1}, q^{n+1});
+/// v^{n+1} = v^{n+½} + ½Δt q̈^{n+1}. Explicit and second order.
+///
+/// The body must be symmetric about x = 0 and y = 0 (quarter meshes) with its centre of gravity on
+/// the z axis; the equations then split into the parity groups of the dofs. Dofs not listed are
+/// held fixed.
+#pragma once
+
+#include <optional>
+
+#include "hydroflex/rankine/diffraction_solver.hpp"
+
+namespace hydroflex::rankine {
+
+/// Mass, hydrostatic restoring and external springs (6 × 6, dof order surge…yaw, about the origin).
+struct RigidBodyModel {
+  MatrixX mass = MatrixX::Zero(6, 6);
+  MatrixX restoring = MatrixX::Zero(6, 6);
+  MatrixX springs = MatrixX::Zero(6, 6);
+};
+
+/// Rigid-body mass matrix about the origin of a body of mass m with its centre of gravity at `cog`
+/// and radii of gyration about axes through the centre of gravity parallel to x, y, z.
+[[nodiscard]] MatrixX rigid_mass_matrix(double mass, const Vec3& cog, const Vec3& radii_of_gyration);
+
+/// Linear hydrostatic restoring of the floating hemisphere of radius a (centre on the waterline):
+/// C33 = ρgπa², C44 = C55 = ρg(I_wp + V z_B) − m g z_G with I_wp = πa⁴/4, V = ⅔πa³, z_B = −3a/8.
+[[nodiscard]] MatrixX hemisphere_restoring(double radius, double density, double gravity, double mass,
+                                           double cog_z);
+
+/// Free decay from a displaced dof (no incident wave).
+struct DecaySpec {
+  RigidDof dof = RigidDof::heave;
+  double initial = 0.05;   ///< m or rad
+  double duration = 40.0;  ///< s
+};
+
+struct MotionOptions : WaveRunOptions {
+  std::vector<RigidDof> dofs{RigidDof::surge, RigidDof::heave, RigidDof::pitch};
+  RigidBodyModel body;
+  /// Free decay instead of the regular-wave runs at `frequencies`.
+  std::optional<DecaySpec> decay;
+};
+
+struct MotionResult {
+  std::vector<RigidDof> dofs;
+  VectorX frequencies;  ///< ω of the wave runs, rad/s
+  /// Response amplitude operators per unit wave amplitude (m/m, rad/m), per frequency × dof;
+  /// q_j(t) = Re[A ξ_j e^{iωt}] with ζ_I(0, 0, t) = A cos ωt.
+  std::vector<std::vector<std::complex<double>>> rao;
+  VectorX times;                  ///< of the stored run (the decay or the last frequency), s
+  std::vector<VectorX> motion;    ///< q_j(t) of the stored run, per dof
+  std::vector<VectorX> velocity;  ///< q̇_j(t)
+  MatrixX added_mass_infinite;    ///< a0 (dofs × dofs)
+  double stable_time_step = 0.0;
+  long long steps = 0;
+  long long unknowns = 0;
+  double setup_seconds = 0.0;
+  double marching_seconds = 0.0;
+};
+
+/// Quarter meshes (x ≥ 0, y ≥ 0) of a doubly symmetric body and its free surface.
+[[nodiscard]] MotionResult compute_motions(const std::vector<Panel>& body_quarter,
+                                           const std::vector<Panel>& free_surface_quarter,
+                                           const MotionOptions& options);
+
+/// Damped period (mean spacing of upward zero crossings) and logarithmic decrement (mean of
+/// ln(x_i/x_{i+1}) over successive maxima, parabolic peak values) of a decaying record, over at
+/// most `cycles` cycles after the first crossing.
+struct DecayAnalysis {
+  double period = 0.0;
+  double log_decrement = 0.0;
+  int cycles = 0;
+};
+[[nodiscard]] DecayAnalysis analyse_decay(const VectorX& record, double time_step, int cycles = 3);
+
+}  // namespace hydroflex::rankine
