@@ -1,11 +1,6 @@
 /// @file
 /// Dense LU factorisation with partial pivoting (LAPACK dgetrf, OpenBLAS), factorised once and
 /// reused for any number of back-substitutions (dgetrs), plain or transposed.
-///
-/// One right-hand side, not transposed (the time step of the back-substitution form): a blocked
-/// substitution, triangular solves of 512 × 512 diagonal blocks and one matrix–vector product per
-/// block column, which streams the factors once. OpenBLAS's dgetrs/dtrsv took 2.5× the time to
-/// stream the factors on one core (docs/performance.md); this path 2.0×.
 #pragma once
 
 #include <vector>
@@ -30,10 +25,6 @@ class DenseLu {
   [[nodiscard]] double storage_bytes() const;
 
  private:
-  /// Single right-hand sides of this size or more take the blocked substitution.
-  static constexpr Eigen::Index kBlockedSolveMinSize = 512;
-  static constexpr Eigen::Index kSolveBlock = 512;  ///< block columns
-  void blocked_solve(core::VectorX& b) const;
   core::MatrixX factors_;
   std::vector<int> pivots_;
 };

@@ -1,5 +1,5 @@
-// DenseLu: the blocked single-right-hand-side substitution against LAPACK's dgetrs (the
-// multi-right-hand-side path) and by its residual, on sizes that are not multiples of the block.
+// DenseLu: single-right-hand-side solves (plain and transposed) against the multi-right-hand-side
+// path and by their residuals.
 #include "hydroflex/rankine/dense_lu.hpp"
 
 #include <gtest/gtest.h>
@@ -30,14 +30,14 @@ TEST_P(DenseLuSizes, SingleRightHandSideMatchesDgetrsAndHasASmallResidual) {
   core::VectorX b(n);
   for (Eigen::Index i = 0; i < n; ++i) b[i] = u(rng);
   core::VectorX x = b;
-  lu.solve_in_place(x);  // the blocked path for n ≥ 512
+  lu.solve_in_place(x);
   core::MatrixX reference = b;
-  lu.solve_in_place(reference);  // one column through dgetrs
+  lu.solve_in_place(reference);  // the matrix path
   // Backward-stable solves: relative residual at rounding level (n·ε·growth ≈ 1e-13 here).
   const double residual = (a * x - b).norm() / (a.norm() * x.norm());
   EXPECT_LT(residual, 1e-13) << "n = " << n;
-  // Both are the same factors with a different summation order: they agree to cond(A)·ε
-  // (cond ≈ 1e2–1e4 for these matrices), far below the 1e-9 allowed.
+  // Same factors; a different summation order would still agree to cond(A)·ε (cond ≈ 1e2–1e4 for
+  // these matrices), far below the 1e-9 allowed.
   EXPECT_LT((x - reference.col(0)).norm() / reference.norm(), 1e-9) << "n = " << n;
   // The transposed solve (dgetrs 'T') still solves Aᵀ y = b.
   core::VectorX y = b;
@@ -45,7 +45,7 @@ TEST_P(DenseLuSizes, SingleRightHandSideMatchesDgetrsAndHasASmallResidual) {
   EXPECT_LT((a.transpose() * y - b).norm() / (a.norm() * y.norm()), 1e-13);
 }
 
-// 300: dgetrs path; 512: the threshold; 1000 = 7 × 128 + 104 and 1409: partial last blocks.
+// Sizes around and above the blocks of the LAPACK/BLAS kernels.
 INSTANTIATE_TEST_SUITE_P(Sizes, DenseLuSizes, ::testing::Values(300, 512, 1000, 1409));
 
 }  // namespace

@@ -123,41 +123,6 @@ void BM_DenseLuFactorisation(benchmark::State& state) {
 }
 BENCHMARK(BM_DenseLuFactorisation)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// One right-hand side through DenseLu: the blocked substitution (VectorX) against
-/// LAPACK dgetrs (a one-column MatrixX), both against streaming the factors once.
-void BM_SingleRhsSolve(benchmark::State& state) {
-  const auto n = state.range(0);
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  core::MatrixX a(n, n);
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = 0; i < n; ++i) a(i, j) = u(rng) + (i == j ? 2.0 * core::kPi : 0.0);
-  const DenseLu lu(std::move(a));
-  const std::vector<double> stream(static_cast<std::size_t>(n * n), 1.0);
-  core::VectorX b = core::VectorX::Ones(n);
-  double blocked = 0.0, dgetrs = 0.0, streamed = 0.0;
-  for (auto _ : state) {
-    auto t0 = std::chrono::steady_clock::now();
-    core::VectorX x = b;
-    lu.solve_in_place(x);
-    blocked += seconds_since(t0);
-    t0 = std::chrono::steady_clock::now();
-    core::MatrixX y = b;
-    lu.solve_in_place(y);
-    dgetrs += seconds_since(t0);
-    streamed += stream_seconds(stream);
-    benchmark::DoNotOptimize(x.data());
-    benchmark::DoNotOptimize(y.data());
-  }
-  const auto runs = static_cast<double>(state.iterations());
-  state.counters["blocked_ms"] = blocked / runs * 1e3;
-  state.counters["dgetrs_ms"] = dgetrs / runs * 1e3;
-  state.counters["stream_ms"] = streamed / runs * 1e3;
-  state.counters["blocked_over_stream"] = blocked / streamed;
-  state.counters["dgetrs_over_stream"] = dgetrs / streamed;
-}
-BENCHMARK(BM_SingleRhsSolve)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();
-
 /// Time step (back-substitution form and explicit Dirichlet-to-Neumann form) against the time to
 /// stream the N² LU factors once, measured here with a read of an array of the same size.
 void BM_TimeStepVersusBandwidth(benchmark::State& state) {
@@ -176,14 +141,7 @@ void BM_TimeStepVersusBandwidth(benchmark::State& state) {
   const auto n = problem.num_body() + problem.num_free_surface();
   std::vector<double> stream(static_cast<std::size_t>(n * n), 1.0);
   double best = 1e300;
-  for (int k = 0; k < 3; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    double sum = 0.0;
-#pragma omp parallel for reduction(+ : sum)
-    for (std::size_t i = 0; i < stream.size(); ++i) sum += stream[i];
-    benchmark::DoNotOptimize(sum);
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
+  for (int k = 0; k < 3; ++k) best = std::min(best, stream_seconds(stream));
   for (auto _ : state) {
     auto next = marcher.compute();
     benchmark::DoNotOptimize(next.elevation.data());
