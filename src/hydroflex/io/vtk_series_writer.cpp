@@ -124,9 +124,10 @@ void VtkSeriesWriter::write_collection() const {
     if (!out) throw core::InputError(part.string(), 0, "", "cannot write the VTK collection file");
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
            "byte_order=\"LittleEndian\">\n<Collection>\n";
-    for (const auto& e : entries_)
+    for (const auto& e : entries_) {
       out << fmt::format("<DataSet timestep=\"{:.10g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", e.time,
                          e.file);
+    }
     out << "</Collection>\n</VTKFile>\n";
     out.close();
     if (!out) throw core::InputError(part.string(), 0, "", "error while writing the VTK collection file");
