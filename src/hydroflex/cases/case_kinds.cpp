@@ -8,7 +8,9 @@
 // One include and one table row per case kind.
 // (case kind headers)
 #include "hydroflex/cases/beam_modes_case.hpp"
+#include "hydroflex/cases/diffraction_case.hpp"
 #include "hydroflex/cases/hydrostatics_case.hpp"
+#include "hydroflex/cases/motions_case.hpp"
 #include "hydroflex/cases/radiation_case.hpp"
 #include "hydroflex/cases/water_entry_case.hpp"
 
@@ -20,6 +22,10 @@ const std::vector<CaseKind>& case_kinds() {
       // (case kind rows)
       {"hydrostatics", "hydrostatics and free-floating equilibrium of a hull", prepare_hydrostatics},
       {"radiation", "added mass and damping by the time-domain Rankine panel method", prepare_radiation},
+      {"diffraction", "exciting forces in regular waves by the time-domain Rankine panel method",
+       prepare_diffraction},
+      {"motions", "free-body motions (RAOs, free decay) by the time-domain Rankine panel method",
+       prepare_motions},
       {"beam_modes", "dry modes of a hull-girder beam (Timoshenko-Vlasov FE)", prepare_beam_modes},
       {"water_entry", "2-D section water entry (GWM slamming): wedge drops, prescribed motion",
        prepare_water_entry},

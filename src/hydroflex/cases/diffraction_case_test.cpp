@@ -1,0 +1,88 @@
+// `case: diffraction` end to end on a coarse mesh (layout of results.nc, labels, the heave force
+// at low frequency) and the messages for bad input (each names its key).
+#include "hydroflex/cases/diffraction_case.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "hydroflex/core/error.hpp"
+#include "hydroflex/io/results_writer.hpp"
+
+namespace hydroflex::cases {
+namespace {
+
+std::string problems_of(const std::string& text) {
+  auto doc = io::CaseDocument::parse(text, "diffraction.yaml", HYDROFLEX_TEST_BINARY_DIR);
+  try {
+    (void)prepare_case(doc);
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DiffractionCase, CoarseHemisphereRunWritesExcitingForces) {
+  const std::string text = R"(case: diffraction
+body: {shape: hemisphere, radius: 1.0}
+dofs: [heave, surge]
+water: {density: 1000.0}
+panels: {azimuth: 16, polar: 6}
+free_surface: {outer_radius: 40.0}
+waves: {amplitude: 0.02, heading_deg: 0.0, ka: [0.3, 1.0], ramp_periods: 2, fit_periods: 3}
+)";
+  auto doc = io::CaseDocument::parse(text, "diffraction.yaml", HYDROFLEX_TEST_BINARY_DIR);
+  auto run = prepare_case(doc);
+  const auto out = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / "diffraction_case_out";
+  std::filesystem::remove_all(out);
+  const auto summary = run->run(RunContext{out, 0, core::Verbosity::quiet, "diffraction.yaml"});
+  EXPECT_EQ(summary.case_kind, "diffraction");
+  io::ResultsFile file(out / "results.nc");
+  EXPECT_EQ(file.shape("exciting_force_magnitude"), (std::vector<std::size_t>{2, 2}));
+  EXPECT_EQ(file.shape("exciting_force_phase"), (std::vector<std::size_t>{2, 2}));
+  EXPECT_EQ(file.shape("exciting_force_re"), (std::vector<std::size_t>{2, 2}));
+  EXPECT_EQ(file.shape("exciting_force_im"), (std::vector<std::size_t>{2, 2}));
+  EXPECT_EQ(file.labels("dof"), (std::vector<std::string>{"heave", "surge"}));
+  const auto ka = file.values("ka");
+  EXPECT_NEAR(ka[0], 0.3, 1e-12);
+  EXPECT_EQ(file.variable_attribute("exciting_force_magnitude", "units"), "N m-1");
+  // Heave at ka = 0.3: Haskind from Hulme's λ33 = 0.3254 gives |X3|/(ρgπa²) = √(2λ33V/k)/π =
+  // 0.6785; the 16 × 6 mesh is 1.4 % off at ka = 0.8 (diffraction_solver_test refinement) and the
+  // 40 m free surface with a short record adds about as much: 4 %.
+  const auto magnitude = file.values("exciting_force_magnitude");
+  EXPECT_NEAR(magnitude[0] / (1000.0 * core::kGravity * core::kPi), 0.6785, 0.04 * 0.6785);
+  // Per unit amplitude: the time series holds A = 0.02 m times X (last frequency, heave first).
+  const auto series = file.values("force_heave");
+  EXPECT_GT(series.size(), 100U);
+  double peak = 0.0;
+  for (std::size_t i = series.size() / 2; i < series.size(); ++i) peak = std::max(peak, std::abs(series[i]));
+  EXPECT_NEAR(peak / (0.02 * magnitude[2]), 1.0, 0.05);
+}
+
+TEST(DiffractionCase, BadInputIsReportedWithItsKey) {
+  const std::string message = problems_of(R"(case: diffraction
+body: {shape: cylinder, radius: -1.0}
+dofs: [surge, heaving]
+panels: {azimuth: 18}
+waves: {amplitude: -0.1, frequencies: [1.0], ka: [0.5], fit_periods: 0.5}
+time: {duration: 10.0}
+)");
+  EXPECT_NE(message.find("body.shape"), std::string::npos) << message;
+  EXPECT_NE(message.find("body.radius"), std::string::npos) << message;
+  EXPECT_NE(message.find("heaving"), std::string::npos) << message;
+  EXPECT_NE(message.find("panels.azimuth"), std::string::npos) << message;
+  EXPECT_NE(message.find("waves.amplitude"), std::string::npos) << message;
+  EXPECT_NE(message.find("waves.ka"), std::string::npos) << message;
+  EXPECT_NE(message.find("waves.fit_periods"), std::string::npos) << message;
+  EXPECT_NE(message.find("time.duration"), std::string::npos) << message;
+  EXPECT_NE(problems_of("case: diffraction\nbody: {shape: hemisphere, radius: 1}\nwaves: {colour: red}\n")
+                .find("waves.colour"),
+            std::string::npos);
+  EXPECT_NE(problems_of("case: diffraction\nbody: {shape: hemisphere, radius: 1}\nwater: {depth: 10}\n")
+                .find("deep water"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace hydroflex::cases

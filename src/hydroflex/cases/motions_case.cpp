@@ -1,0 +1,251 @@
+/// @file
+/// `case: motions`: reading the case (every key through CaseNode), running the motion solver and
+/// writing results.nc.
+#include "hydroflex/cases/motions_case.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hydroflex/cases/rankine_case_input.hpp"
+#include "hydroflex/core/log.hpp"
+#include "hydroflex/io/results_writer.hpp"
+#include "hydroflex/rankine/motion_solver.hpp"
+
+namespace hydroflex::cases {
+
+namespace {
+
+using core::Vec3;
+
+/// Default ka of the wave runs: around the heave resonance of the hemisphere (ka ≈ 1.07).
+const std::vector<double> kDefaultKa{0.4, 0.7, 0.9, 1.1, 1.4};
+
+struct MotionsInput {
+  RankineCaseInput rankine;
+  std::vector<rankine::RigidDof> dofs;
+  double mass = 0.0;
+  Vec3 cog = Vec3::Zero();
+  Vec3 radii = Vec3::Zero();
+  std::vector<std::pair<rankine::RigidDof, double>> springs;
+  std::optional<rankine::DecaySpec> decay;
+  WavesInput waves;
+  std::string case_file;
+  std::string case_text;
+};
+
+class MotionsRun final : public PreparedRun {
+ public:
+  explicit MotionsRun(MotionsInput input) : input_(std::move(input)) {}
+
+  core::RunSummary run(const RunContext& context) override {
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t warnings_before = core::warning_count();
+    auto setup = make_rankine_setup(input_.rankine);
+    const double radius = input_.rankine.settings.radius;
+    const double rho = input_.rankine.density, g = input_.rankine.gravity;
+    rankine::MotionOptions options;
+    static_cast<rankine::WaveRunOptions&>(options) = setup.wave;
+    options.dofs = input_.dofs;
+    options.body.mass = rankine::rigid_mass_matrix(input_.mass, input_.cog, input_.radii);
+    options.body.restoring = rankine::hemisphere_restoring(radius, rho, g, input_.mass, input_.cog.z());
+    for (const auto& [dof, k] : input_.springs) {
+      const auto i = static_cast<Eigen::Index>(dof);
+      options.body.springs(i, i) = k;
+    }
+    const double displaced = rho * 2.0 / 3.0 * core::kPi * radius * radius * radius;
+    if (std::abs(input_.mass / displaced - 1.0) > 1e-3) {
+      core::warn(
+          "motions: mass {:.6g} kg differs from the displaced mass {:.6g} kg: the body is not in "
+          "equilibrium at the built-in draft (the linear restoring of that draft is used)",
+          input_.mass, displaced);
+    }
+    if (input_.decay) {
+      options.decay = *input_.decay;
+      options.decay->duration = input_.rankine.duration.value_or(setup.hemisphere.options.duration);
+    } else {
+      options.amplitude = input_.waves.amplitude;
+      options.heading = input_.waves.heading;
+      options.frequencies = input_.waves.frequencies;
+      options.ramp_periods = input_.waves.ramp_periods;
+      options.fit_periods = input_.waves.fit_periods;
+    }
+    spdlog::info("motions: hemisphere a = {} m, {} body + {} free-surface panels per quarter, dt = {} s, {}",
+                 radius, setup.hemisphere.body.size(), setup.hemisphere.free_surface.size(),
+                 options.time_step, input_.decay ? "free decay" : "regular waves");
+    const auto result =
+        rankine::compute_motions(setup.hemisphere.body, setup.hemisphere.free_surface, options);
+
+    io::ResultsWriter writer(context.output_directory,
+                             {"motions", input_.case_file, input_.case_text,
+                              input_.decay ? "motions: free decay" : "motions: response in regular waves"});
+    const auto nd = result.dofs.size();
+    std::vector<std::string> names;
+    for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
+    writer.add_dimension("dof", nd);
+    writer.add_labels("dof", names);
+    if (!input_.decay) {
+      const auto nw = static_cast<std::size_t>(result.frequencies.size());
+      writer.add_dimension("omega", nw);
+      const std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
+      writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"}, omega);
+      writer.add_variable({"ka", {"omega"}, "1", "deep-water wavenumber times body radius"},
+                          ka_of(omega, radius, g));
+      const auto table = [&](auto part) {
+        std::vector<double> values;
+        for (const auto& row : result.rao) {
+          for (const auto& v : row) values.push_back(part(v));
+        }
+        return values;
+      };
+      writer.add_variable({"rao_magnitude",
+                           {"omega", "dof"},
+                           "m m-1",
+                           "|xi_j| per m of wave amplitude (rad/m for rotations)"},
+                          table([](std::complex<double> v) { return std::abs(v); }));
+      writer.add_variable({"rao_phase",
+                           {"omega", "dof"},
+                           "rad",
+                           "arg xi_j: q_j(t) = Re[A xi_j exp(i omega t)] with zeta_I(0,0,t) = A cos omega t"},
+                          table([](std::complex<double> v) { return std::arg(v); }));
+      writer.add_variable({"rao_re", {"omega", "dof"}, "m m-1", "Re xi_j"},
+                          table([](std::complex<double> v) { return v.real(); }));
+      writer.add_variable({"rao_im", {"omega", "dof"}, "m m-1", "Im xi_j"},
+                          table([](std::complex<double> v) { return v.imag(); }));
+    }
+    writer.add_variable(
+        {"added_mass_inf", {"dof", "dof"}, "kg", "infinite-frequency added mass a0 (SI)"},
+        std::vector<double>(result.added_mass_infinite.data(),
+                            result.added_mass_infinite.data() + result.added_mass_infinite.size()));
+    std::vector<io::ResultsWriter::VariableId> motion_ids, velocity_ids;
+    for (std::size_t d = 0; d < nd; ++d) {
+      const bool rotation = static_cast<int>(result.dofs[d]) >= 3;
+      motion_ids.push_back(writer.add_time_series({fmt::format("motion_{}", names[d]),
+                                                   {"time"},
+                                                   rotation ? "rad" : "m",
+                                                   fmt::format("{} displacement", names[d])}));
+      velocity_ids.push_back(writer.add_time_series({fmt::format("velocity_{}", names[d]),
+                                                     {"time"},
+                                                     rotation ? "rad s-1" : "m s-1",
+                                                     fmt::format("{} velocity", names[d])}));
+    }
+    for (Eigen::Index n = 0; n < result.times.size(); ++n) {
+      writer.begin_step(result.times[n]);
+      for (std::size_t d = 0; d < nd; ++d) {
+        writer.set(motion_ids[d], result.motion[d][n]);
+        writer.set(velocity_ids[d], result.velocity[d][n]);
+      }
+      writer.end_step();
+    }
+    core::RunSummary summary;
+    summary.case_kind = "motions";
+    summary.steps = static_cast<std::size_t>(result.steps);
+    summary.notes.push_back(
+        fmt::format("{} memory unknowns per parity group; setup {:.2f} s, marching {:.2f} s", result.unknowns,
+                    result.setup_seconds, result.marching_seconds));
+    summary.notes.push_back(fmt::format("time step {:.4g} s (stability limit {:.4g} s)", options.time_step,
+                                        result.stable_time_step));
+    if (input_.decay) {
+      for (std::size_t d = 0; d < nd; ++d) {
+        if (result.dofs[d] != input_.decay->dof) continue;
+        const auto a = rankine::analyse_decay(result.motion[d], options.time_step);
+        if (a.cycles > 0) {
+          summary.notes.push_back(
+              fmt::format("{} decay: natural period {:.4f} s, log decrement {:.4f} ({} cycles)", names[d],
+                          a.period, a.log_decrement, a.cycles));
+        } else {
+          summary.notes.push_back(fmt::format("{} decay: fewer than two cycles in the record", names[d]));
+        }
+      }
+    }
+    writer.finish(summary);
+    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.warnings = core::warning_count() - warnings_before;
+    summary.notes.push_back("results: " + writer.path().string());
+    return summary;
+  }
+
+ private:
+  MotionsInput input_;
+};
+
+Vec3 read_vector(io::CaseNode& node, const char* key, const Vec3& default_value, io::NumberRange range) {
+  if (!node.has(key)) return default_value;
+  const auto values = node.number_list(key, range, 3);
+  if (values.size() != 3) {
+    node.problem(key, fmt::format("expected 3 numbers [x, y, z], found {}", values.size()));
+    return default_value;
+  }
+  return {values[0], values[1], values[2]};
+}
+
+}  // namespace
+
+std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode root) {
+  MotionsInput in;
+  in.case_file = doc.display_name();
+  in.case_text = doc.resolved_text();
+  in.rankine = read_rankine_case_input(root, "motions");
+  in.dofs =
+      read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave, rankine::RigidDof::pitch});
+  const double a = std::isfinite(in.rankine.settings.radius) ? in.rankine.settings.radius : 1.0;
+  // Defaults: a uniform solid hemisphere of the displaced mass (floating equilibrium).
+  auto mass = root.section("mass");
+  in.mass = mass.number("mass", in.rankine.density * 2.0 / 3.0 * core::kPi * a * a * a,
+                        io::NumberRange::positive(), "kg");
+  in.cog = read_vector(mass, "cog", Vec3(0.0, 0.0, -3.0 * a / 8.0), io::NumberRange::any());
+  if (in.cog.x() != 0.0 || in.cog.y() != 0.0)
+    mass.problem("cog", "expected the centre of gravity on the z axis ([0, 0, z]: the body is symmetric)");
+  const double r_horizontal = a * std::sqrt(83.0 / 320.0), r_vertical = a * std::sqrt(0.4);
+  in.radii = read_vector(mass, "radii_of_gyration", Vec3(r_horizontal, r_horizontal, r_vertical),
+                         io::NumberRange::non_negative());
+  mass.finish();
+  auto springs = root.section("springs");
+  for (const auto dof : {rankine::RigidDof::surge, rankine::RigidDof::sway, rankine::RigidDof::heave,
+                         rankine::RigidDof::roll, rankine::RigidDof::pitch, rankine::RigidDof::yaw}) {
+    const std::string name(rankine::dof_name(dof));
+    if (springs.has(name)) {
+      const bool rotation = static_cast<int>(dof) >= 3;
+      in.springs.emplace_back(
+          dof, springs.number(name, 0.0, io::NumberRange::non_negative(), rotation ? "N m/rad" : "N/m"));
+    }
+  }
+  springs.finish();
+  const bool has_decay = root.has("decay"), has_waves = root.has("waves");
+  if (has_decay && has_waves) root.problem("decay", "expected either `decay` or `waves`, found both");
+  if (!has_decay && !has_waves) root.problem("waves", "expected `decay: {dof, initial}` or `waves: {...}`");
+  if (has_decay) {
+    auto decay = root.section("decay");
+    rankine::DecaySpec spec;
+    const std::string dof = decay.required_text("dof");
+    try {
+      spec.dof = rankine::dof_from_name(dof);
+      bool listed = false;
+      for (const auto d : in.dofs) listed = listed || d == spec.dof;
+      if (!listed) decay.problem("dof", fmt::format("expected one of the listed `dofs`, found {}", dof));
+    } catch (const core::InputError& e) {
+      decay.problem("dof", e.problems().front().message);
+    }
+    spec.initial = decay.required_number("initial", io::NumberRange::any(), "m or rad");
+    decay.finish();
+    in.decay = spec;
+  } else if (has_waves) {
+    if (in.rankine.duration) {
+      root.problem("time",
+                   "a wave run takes no `time.duration`: each frequency runs waves.ramp_periods + "
+                   "waves.fit_periods wave periods");
+    }
+    auto waves = root.section("waves");
+    in.waves = read_waves(waves, in.rankine.settings.radius, in.rankine.gravity, kDefaultKa, 8.0, 4.0);
+    waves.finish();
+  }
+  if (!doc.ok()) return nullptr;
+  return std::make_unique<MotionsRun>(std::move(in));
+}
+
+}  // namespace hydroflex::cases
