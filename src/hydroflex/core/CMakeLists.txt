@@ -1,3 +1,4 @@
-# core: error types, constants, logging, version, run summary and progress. Depends on: nothing.
-hydroflex_add_sources(error.cpp log.cpp run_summary.cpp)
+# core: error types, constants, logging, version, run summary and progress, CSV number tables. Depends on: nothing.
+hydroflex_add_sources(error.cpp log.cpp run_summary.cpp number_table.cpp)
 hydroflex_add_test(error_test LABELS unit core)
+hydroflex_add_test(number_table_test LABELS unit core)

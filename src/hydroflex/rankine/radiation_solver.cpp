@@ -60,10 +60,15 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
   const bool quarter = options.fore_aft_symmetric;
   const double copies = quarter ? 4.0 : 2.0;  // stored part → whole body
   validate_body_panels(body_quarter, copies);
+  // Vertices may lie a little across a symmetry plane where warped quadrilaterals were projected
+  // onto their mean plane: tolerance 1e-5 of the largest panel.
+  double largest_panel = 0.0;
+  for (const auto& p : body_quarter) largest_panel = std::max(largest_panel, p.diameter);
+  const double tolerance = 1e-9 + 1e-5 * largest_panel;
   for (const auto& p : body_quarter) {
     for (int k = 0; k < p.num_vertices; ++k) {
       const Vec3& v = p.vertices[static_cast<std::size_t>(k)];
-      if ((quarter && v.x() < -1e-9) || v.y() < -1e-9) {
+      if ((quarter && v.x() < -tolerance) || v.y() < -tolerance) {
         throw core::InputError("", 0, "body",
                                quarter
                                    ? "radiation needs the quarter x >= 0, y >= 0 of a doubly symmetric body"

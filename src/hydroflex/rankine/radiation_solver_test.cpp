@@ -7,13 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/number_table.hpp"
 #include "hydroflex/rankine/hemisphere_mesh.hpp"
 #include "hydroflex/rankine/hemisphere_radiation.hpp"
 
@@ -23,30 +21,9 @@ namespace {
 using core::kGravity;
 using core::kPi;
 
-/// Rows of a CSV file (comment lines starting with '#' and the header skipped; empty cells NaN).
+/// Rows of a reference table (core/number_table.hpp: '#' comments, header, empty cells NaN).
 std::vector<std::vector<double>> read_csv(const std::string& path) {
-  std::ifstream file(path);
-  EXPECT_TRUE(file.good()) << path;
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  bool header = true;
-  while (std::getline(file, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::vector<double> row;
-    std::stringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) {
-      row.push_back(cell.empty()
-                        ? std::nan("")
-                        : (cell == "inf" ? std::numeric_limits<double>::infinity() : std::stod(cell)));
-    }
-    rows.push_back(row);
-  }
-  return rows;
+  return core::read_number_table(path).rows;
 }
 
 constexpr double kDensity = 1025.0;

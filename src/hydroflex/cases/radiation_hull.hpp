@@ -1,0 +1,49 @@
+/// @file
+/// Radiation of a ship hull (a `hull:` block, as for `case: hydrostatics`): the mean wetted
+/// surface panelled by section cuts (geometry/mean_wetted_surface.hpp), the free-surface patches
+/// around it with their damping zone (geometry/free_surface_grid.hpp), both as half meshes (y ≥ 0)
+/// for the half-body path of rankine::compute_radiation (images about y = 0 only). Constant panels
+/// (the B-spline basis needs a single structured grid per part). Lengths scale with the waterline
+/// length L, times with √(L/g).
+#pragma once
+
+#include <vector>
+
+#include "hydroflex/geometry/free_surface_grid.hpp"
+#include "hydroflex/geometry/hull_mesh.hpp"
+#include "hydroflex/geometry/mean_wetted_surface.hpp"
+#include "hydroflex/rankine/radiation_solver.hpp"
+
+namespace hydroflex::cases {
+
+struct HullRadiationSettings {
+  geometry::MeanWettedSurfaceOptions hull;    ///< stations × girth of the half hull
+  geometry::FreeSurfaceOptions free_surface;  ///< extents in ship lengths, panels, damping zone
+  double beach_strength = 2.0;  ///< ν_max × √(L/g) at the outer boundary (ramped in by the zone profile)
+  double time_step = 0.0;       ///< s; 0: 0.8 × the free-surface stability estimate, at most 0.04 √(L/g)
+  double duration = 0.0;        ///< s; 0: 40 √(L/g)
+};
+
+/// A radiation problem ready for compute_radiation (frequencies and dofs set by the caller).
+struct HullRadiationSetup {
+  std::vector<rankine::Panel> body;          ///< half hull, y ≥ 0, normals into the hull
+  std::vector<rankine::Panel> free_surface;  ///< half free surface, z = 0, normals +z
+  rankine::RadiationOptions options;
+  double waterline_length = 0.0;            ///< L, m
+  double estimated_stable_time_step = 0.0;  ///< s, from the free-surface grid report (method.md §3.3)
+  std::vector<geometry::FreeSurfacePatchReport> free_surface_report;
+};
+
+/// Rankine panels of a geometry mesh (same vertex order and normal convention), one per face;
+/// faces with fewer than three distinct vertices are dropped (`kept`, if given, receives the face
+/// index of every panel).
+[[nodiscard]] std::vector<rankine::Panel> rankine_panels(const geometry::HullMesh& mesh,
+                                                         std::vector<std::size_t>* kept = nullptr);
+
+/// `placed_hull`: earth frame, calm waterplane z = 0, port–starboard symmetric about y = 0.
+/// Throws core::InputError when the hull does not cross the waterplane or is not symmetric.
+[[nodiscard]] HullRadiationSetup hull_radiation_setup(const geometry::HullMesh& placed_hull,
+                                                      const HullRadiationSettings& settings,
+                                                      double gravity = core::kGravity);
+
+}  // namespace hydroflex::cases

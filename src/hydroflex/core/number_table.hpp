@@ -1,0 +1,24 @@
+/// @file
+/// Reading numeric tables in CSV form (the reference tables of ../shared/validation/, user
+/// motion records): lines starting with '#' and blank lines are comments, the first other line is
+/// the header (column names), every further line a row of numbers. An empty cell is NaN, "inf" and
+/// "-inf" are infinities. Bad input throws core::InputError naming the file, the line and the cell.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hydroflex::core {
+
+struct NumberTable {
+  std::vector<std::string> columns;       ///< header names
+  std::vector<std::vector<double>> rows;  ///< one vector per data line (as many cells as the line has)
+  /// Index of a named column; throws InputError listing the columns when absent.
+  [[nodiscard]] std::size_t column(const std::string& name) const;
+  std::string source;  ///< file name, for messages
+};
+
+[[nodiscard]] NumberTable read_number_table(const std::filesystem::path& path);
+
+}  // namespace hydroflex::core
