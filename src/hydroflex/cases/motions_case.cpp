@@ -191,8 +191,7 @@ std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode
   in.case_file = doc.display_name();
   in.case_text = doc.resolved_text();
   in.rankine = read_rankine_case_input(root, "motions");
-  in.dofs =
-      read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave, rankine::RigidDof::pitch});
+  in.dofs = read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave});
   const double a = std::isfinite(in.rankine.settings.radius) ? in.rankine.settings.radius : 1.0;
   // Defaults: a uniform solid hemisphere of the displaced mass (floating equilibrium).
   auto mass = root.section("mass");

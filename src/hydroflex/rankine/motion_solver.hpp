@@ -51,7 +51,7 @@ struct DecaySpec {
 };
 
 struct MotionOptions : WaveRunOptions {
-  std::vector<RigidDof> dofs{RigidDof::surge, RigidDof::heave, RigidDof::pitch};
+  std::vector<RigidDof> dofs{RigidDof::surge, RigidDof::heave};
   RigidBodyModel body;
   /// Free decay instead of the regular-wave runs at `frequencies`.
   std::optional<DecaySpec> decay;
