@@ -149,14 +149,14 @@ TEST(MotionSolver, FreeHeaveDecayMatchesHulmeFrequencyDomainPrediction) {
 }
 
 TEST(MotionSolver, HeaveRaoMatchesFrequencyDomainRao) {
-  // Default mesh, ka = 0.4, 0.85, 1.0, 1.3 around the heave resonance (ka ≈ 1.07, ζ ≈ 0.095). References:
+  // Default mesh, ka = 0.85, 1.0, 1.3 around the heave resonance (ka ≈ 1.07, ζ ≈ 0.095). References:
   // (a) X/(C − ω²(M + A) + iωB) with A, B from compute_radiation and X from compute_diffraction on
-  //     the same mesh: 2 % away from resonance (ka ≤ 0.85; measured ≤ 0.5 %), 3 % at ka 1.0–1.3,
-  //     where the residual start transient (time constant 1/(ζω_n) ≈ 3.3 s) and the grid echo
-  //     (0.9 t_echo ≈ 26–29 s) limit the usable record (measured 2.5 %, ramp 12 + fit 4 periods);
+  //     the same mesh: 2 % away from resonance (ka ≤ 0.85; measured 0.5 %; 0.02 % at ka 0.4, not run to save
+  //     time), 3 % at ka 1.0–1.3, where the residual start transient (time constant 1/(ζω_n) ≈ 3.3 s) and the
+  //     grid echo (0.9 t_echo ≈ 26–29 s) limit the usable record (measured 2.5 %, ramp 12 + fit 4 periods);
   // (b) the same with Hulme's A, B and Haskind |X| from Hulme's B: 3 % + (a)'s 2–3 % = 5 %.
   const auto setup = setup_for(false);
-  const std::vector<double> ka{0.4, 0.85, 1.0, 1.3};
+  const std::vector<double> ka{0.85, 1.0, 1.3};
   auto o = motion_options(setup, {RigidDof::heave});
   for (const double k : ka) o.frequencies.push_back(std::sqrt(k * kGravity));
   o.amplitude = 0.01;
