@@ -56,6 +56,58 @@ StabilityEstimate estimate_free_surface_stability(const rankine::HemisphereRadia
   return best;
 }
 
+void write_radiation_results(io::ResultsWriter& writer, const rankine::RadiationResult& result,
+                             const DimensionlessFrequency& frequency_name, double length, double gravity) {
+  const auto nw = static_cast<std::size_t>(result.frequencies.size());
+  const auto nd = result.dofs.size();
+  writer.add_dimension("omega", nw);
+  writer.add_dimension("dof_i", nd);
+  writer.add_dimension("dof_j", nd);
+  std::vector<std::string> names;
+  for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
+  writer.add_labels("dof_i", names);
+  writer.add_labels("dof_j", names);
+  std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
+  std::vector<double> scaled;
+  for (const double w : omega) scaled.push_back(w * w * length / gravity);
+  writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency"}, omega);
+  writer.add_variable({frequency_name.name, {"omega"}, "1", frequency_name.long_name}, scaled);
+  auto table = [&](const std::vector<core::MatrixX>& per_frequency) {
+    std::vector<double> values;
+    for (const auto& m : per_frequency) {
+      for (Eigen::Index i = 0; i < m.rows(); ++i) {
+        for (Eigen::Index j = 0; j < m.cols(); ++j) values.push_back(m(i, j));
+      }
+    }
+    return values;
+  };
+  // Units: kg for translation–translation pairs; rotational pairs are in kg m and kg m² (SI), as
+  // the long_name says.
+  writer.add_variable(
+      {"added_mass", {"omega", "dof_i", "dof_j"}, "kg", "added mass A_ij(omega) (SI: kg, kg m, kg m2)"},
+      table(result.added_mass));
+  writer.add_variable({"radiation_damping",
+                       {"omega", "dof_i", "dof_j"},
+                       "kg s-1",
+                       "radiation damping B_ij(omega) (SI: kg/s, kg m/s, kg m2/s)"},
+                      table(result.damping));
+  writer.add_variable(
+      {"added_mass_inf", {"dof_i", "dof_j"}, "kg", "infinite-frequency added mass (local problem)"},
+      table({result.added_mass_infinite}));
+  const auto id_k = writer.add_time_series(
+      {"impulse_response", {"time", "dof_i", "dof_j"}, "kg s-2", "retardation function K_ij(t) (SI)"});
+  for (Eigen::Index n = 0; n < result.times.size(); ++n) {
+    writer.begin_step(result.times[n]);
+    const auto& k = result.impulse_response[static_cast<std::size_t>(n)];
+    std::vector<double> values;
+    for (Eigen::Index i = 0; i < k.rows(); ++i) {
+      for (Eigen::Index j = 0; j < k.cols(); ++j) values.push_back(k(i, j));
+    }
+    writer.set(id_k, values);
+    writer.end_step();
+  }
+}
+
 namespace {
 
 struct RadiationInput {
@@ -112,54 +164,11 @@ class RadiationRun final : public PreparedRun {
 
     io::ResultsWriter writer(context.output_directory, {"radiation", input_.case_file, input_.case_text,
                                                         "radiation: added mass and damping"});
-    const auto nw = static_cast<std::size_t>(result.frequencies.size());
+    write_radiation_results(writer, result, {"ka", "deep-water wavenumber times body radius"},
+                            input_.settings.radius, input_.gravity);
     const auto nd = result.dofs.size();
-    writer.add_dimension("omega", nw);
-    writer.add_dimension("dof_i", nd);
-    writer.add_dimension("dof_j", nd);
     std::vector<std::string> names;
     for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
-    writer.add_labels("dof_i", names);
-    writer.add_labels("dof_j", names);
-    std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
-    std::vector<double> ka;
-    for (const double w : omega) ka.push_back(w * w * input_.settings.radius / input_.gravity);
-    writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency"}, omega);
-    writer.add_variable({"ka", {"omega"}, "1", "deep-water wavenumber times body radius"}, ka);
-    auto table = [&](const std::vector<core::MatrixX>& per_frequency) {
-      std::vector<double> values;
-      for (const auto& m : per_frequency) {
-        for (Eigen::Index i = 0; i < m.rows(); ++i) {
-          for (Eigen::Index j = 0; j < m.cols(); ++j) values.push_back(m(i, j));
-        }
-      }
-      return values;
-    };
-    // Units: kg for translation–translation pairs (the built-in dofs of a sphere); rotational pairs
-    // are in kg m and kg m² (SI), as the long_name says.
-    writer.add_variable(
-        {"added_mass", {"omega", "dof_i", "dof_j"}, "kg", "added mass A_ij(omega) (SI: kg, kg m, kg m2)"},
-        table(result.added_mass));
-    writer.add_variable({"radiation_damping",
-                         {"omega", "dof_i", "dof_j"},
-                         "kg s-1",
-                         "radiation damping B_ij(omega) (SI: kg/s, kg m/s, kg m2/s)"},
-                        table(result.damping));
-    writer.add_variable(
-        {"added_mass_inf", {"dof_i", "dof_j"}, "kg", "infinite-frequency added mass (local problem)"},
-        table({result.added_mass_infinite}));
-    const auto id_k = writer.add_time_series(
-        {"impulse_response", {"time", "dof_i", "dof_j"}, "kg s-2", "retardation function K_ij(t) (SI)"});
-    for (Eigen::Index n = 0; n < result.times.size(); ++n) {
-      writer.begin_step(result.times[n]);
-      const auto& k = result.impulse_response[static_cast<std::size_t>(n)];
-      std::vector<double> values;
-      for (Eigen::Index i = 0; i < k.rows(); ++i) {
-        for (Eigen::Index j = 0; j < k.cols(); ++j) values.push_back(k(i, j));
-      }
-      writer.set(id_k, values);
-      writer.end_step();
-    }
     core::RunSummary summary;
     summary.case_kind = "radiation";
     summary.steps = static_cast<std::size_t>(result.steps);
@@ -313,10 +322,7 @@ std::unique_ptr<PreparedRun> prepare_radiation(io::CaseDocument& doc, io::CaseNo
   in.case_text = doc.resolved_text();
   const rankine::HemisphereRadiationSettings defaults;
   auto& s = in.settings;
-  if (root.has("hull")) {
-    root.problem("hull",
-                 "radiation supports only the built-in body `body: {shape: hemisphere, radius: ...}` so far");
-  }
+  if (root.has("hull")) return prepare_hull_radiation(doc, root);
   auto body = root.required_section("body");
   (void)body.required_choice("shape", {"hemisphere"});
   s.radius = body.required_number("radius", io::NumberRange::positive(), "m");

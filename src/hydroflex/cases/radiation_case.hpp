@@ -8,9 +8,12 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "hydroflex/cases/case_kind.hpp"
+#include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/rankine/hemisphere_radiation.hpp"
+#include "hydroflex/rankine/radiation_solver.hpp"
 
 namespace hydroflex::cases {
 
@@ -30,7 +33,19 @@ struct StabilityEstimate {
 [[nodiscard]] StabilityEstimate estimate_free_surface_stability(
     const rankine::HemisphereRadiationSettings& settings, double gravity);
 
-/// The kind's prepare function (case_kinds.cpp table).
+/// Name and long_name of the dimensionless frequency variable (ka for the hemisphere, kL for hulls).
+struct DimensionlessFrequency {
+  std::string name;
+  std::string long_name;
+};
+/// The radiation variables of results.nc (above), the dimensionless frequency ω² length / g.
+void write_radiation_results(io::ResultsWriter& writer, const rankine::RadiationResult& result,
+                             const DimensionlessFrequency& frequency_name, double length, double gravity);
+
+/// The kind's prepare function (case_kinds.cpp table); a case with `hull:` goes to
+/// prepare_hull_radiation (radiation_hull.hpp).
 std::unique_ptr<PreparedRun> prepare_radiation(io::CaseDocument& doc, io::CaseNode root);
+/// `case: radiation` with a `hull:` block.
+std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::CaseNode root);
 
 }  // namespace hydroflex::cases

@@ -58,6 +58,42 @@ frequencies: [1.0, 2.0, 3.0]
   EXPECT_EQ(file.variable_attribute("added_mass", "units"), "kg");
 }
 
+// A hull through the ship path end to end (classic Wigley hull, coarse): results.nc has the
+// coefficients for the hull's default dofs and the kL variable; the fore–aft symmetric hull gives
+// almost no heave–pitch or surge–heave coupling at infinite frequency: the panelling (16 stations)
+// is fore–aft symmetric only up to the section-cut details, measured 1.3e-3 and 3.3e-3 of the
+// diagonal scale; bound 1e-2.
+TEST(RadiationCase, WigleyHullRunWritesCoefficientsForTheHullDofs) {
+  const std::string text = R"(case: radiation
+hull: {wigley: {form: classic, length: 1.0, beam: 0.1, draft: 0.0625, freeboard: 0.0625, stations: 40, rows: 8}}
+condition: {draft: 0.0625}
+water: {density: 1000.0}
+panels: {stations: 16, girth: 4}
+free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 0.75,
+               panels_per_length: 8, num_side: 8}
+time: {duration: 3.0}
+frequencies: [6.0, 9.0]
+)";
+  auto doc = io::CaseDocument::parse(text, "radiation.yaml", HYDROFLEX_TEST_BINARY_DIR);
+  auto run = prepare_case(doc);
+  const auto out = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / "radiation_hull_case_out";
+  std::filesystem::remove_all(out);
+  const auto summary = run->run(RunContext{out, 0, core::Verbosity::quiet, "radiation.yaml"});
+  EXPECT_EQ(summary.case_kind, "radiation");
+  io::ResultsFile file(out / "results.nc");
+  EXPECT_EQ(file.labels("dof_i"), (std::vector<std::string>{"surge", "heave", "pitch"}));
+  EXPECT_EQ(file.shape("added_mass"), (std::vector<std::size_t>{2, 3, 3}));
+  const auto kl = file.values("kL");
+  ASSERT_EQ(kl.size(), 2U);
+  EXPECT_NEAR(kl[0], 36.0 * 1.0 / core::kGravity, 1e-3);  // ω² L / g, L = 1 m (section cuts: 1e-6)
+  const auto a_inf = file.values("added_mass_inf");       // row-major 3 × 3
+  ASSERT_EQ(a_inf.size(), 9U);
+  EXPECT_GT(a_inf[4], 0.0);                                              // heave
+  EXPECT_GT(a_inf[8], 0.0);                                              // pitch
+  EXPECT_LT(std::abs(a_inf[5]), 1e-2 * std::sqrt(a_inf[4] * a_inf[8]));  // heave–pitch
+  EXPECT_LT(std::abs(a_inf[1]), 1e-2 * std::sqrt(a_inf[0] * a_inf[4]));  // surge–heave
+}
+
 TEST(RadiationCase, BadInputIsReportedWithItsKey) {
   const std::string message = problems_of(R"(case: radiation
 body: {shape: cylinder, radius: -1.0}

@@ -2,14 +2,24 @@
 /// Hull meshes and free-surface patches for the half-body radiation path.
 #include "hydroflex/cases/radiation_hull.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <fmt/format.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "hydroflex/cases/hull_block.hpp"
+#include "hydroflex/cases/radiation_case.hpp"
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/log.hpp"
+#include "hydroflex/io/results_writer.hpp"
 
 namespace hydroflex::cases {
 
-std::vector<rankine::Panel> rankine_panels(const geometry::HullMesh& mesh, std::vector<std::size_t>* kept) {
+std::vector<rankine::Panel> rankine_panels(const geometry::HullMesh& mesh, std::vector<std::size_t>* kept,
+                                           double snap) {
   if (kept != nullptr) kept->clear();
   std::vector<rankine::Panel> panels;
   panels.reserve(mesh.num_panels());
@@ -20,7 +30,11 @@ std::vector<rankine::Panel> rankine_panels(const geometry::HullMesh& mesh, std::
     const auto& face = mesh.faces()[i];
     std::vector<core::Vec3> corners;
     for (std::size_t k = 0; k < face.size(); ++k) {
-      const core::Vec3& v = vertices[face.vertex[k]];
+      core::Vec3 v = vertices[face.vertex[k]];
+      if (snap > 0.0) {  // first snap, then merge the vertices that became coincident
+        if (std::abs(v.z()) < snap) v.z() = 0.0;
+        if (std::abs(v.y()) < 10.0 * snap) v.y() = 0.0;  // keel points of cut contours
+      }
       if (corners.empty() || (v - corners.back()).norm() > merge) corners.push_back(v);
     }
     if (corners.size() > 3 && (corners.front() - corners.back()).norm() <= merge) corners.pop_back();
@@ -35,6 +49,24 @@ std::vector<rankine::Panel> rankine_panels(const geometry::HullMesh& mesh, std::
     if (panel.normal.dot(mesh.panel(i).normal) < 0.0) {
       std::reverse(corners.begin(), corners.end());
       panel = rankine::Panel::from_vertices(corners);
+    }
+    double highest = -1e300;
+    double lowest_y = 1e300;
+    for (int k = 0; k < panel.num_vertices; ++k) {
+      highest = std::max(highest, panel.vertices[static_cast<std::size_t>(k)].z());
+      lowest_y = std::min(lowest_y, panel.vertices[static_cast<std::size_t>(k)].y());
+    }
+    if (snap > 0.0 && corners.size() == 4 && (highest > 0.0 || lowest_y < 0.0)) {
+      // A warped quadrilateral projected onto its mean plane lifts a waterline vertex above z = 0
+      // (or a keel vertex across y = 0): two planar triangles keep the vertices where they are.
+      for (const auto& triangle : {std::vector<core::Vec3>{corners[0], corners[1], corners[2]},
+                                   std::vector<core::Vec3>{corners[0], corners[2], corners[3]}}) {
+        const double twice = (triangle[1] - triangle[0]).cross(triangle[2] - triangle[0]).norm();
+        if (twice < 1e-10 * extent * extent) continue;
+        panels.push_back(rankine::Panel::from_vertices(triangle));
+        if (kept != nullptr) kept->push_back(i);
+      }
+      continue;
     }
     panels.push_back(panel);
     if (kept != nullptr) kept->push_back(i);
@@ -53,43 +85,10 @@ HullRadiationSetup hull_radiation_setup(const geometry::HullMesh& placed_hull,
   fs_options.speed = 0.0;
   fs_options.gravity = gravity;
   const geometry::FreeSurfaceGrid grid = geometry::make_free_surface_grid(wetted, fs_options);
-  setup.body = rankine_panels(wetted.mesh);
   // Section cuts leave the waterline vertices within round-off of z = 0 (measured up to 3e-6 m on a
-  // 2 m sphere) and the keel points within 2e-5 m of y = 0: snap |z| < 1e-5 and |y| < 1e-4 of the
-  // hull size onto the waterplane and the centreplane. A warped quadrilateral is
-  // projected onto its mean plane by Panel::from_vertices, which would lift a waterline vertex above
-  // z = 0: such panels are split into two (planar) triangles.
-  const auto box = placed_hull.bounding_box();
-  const double snap = 1e-5 * box.extent().norm();
-  std::vector<rankine::Panel> body;
-  for (const auto& p : setup.body) {
-    std::vector<core::Vec3> corners(p.vertices.begin(), p.vertices.begin() + p.num_vertices);
-    bool moved = false;
-    for (auto& v : corners) {
-      if (std::abs(v.z()) < snap && v.z() != 0.0) {
-        v.z() = 0.0;
-        moved = true;
-      }
-      if (std::abs(v.y()) < 10.0 * snap && v.y() != 0.0) {  // keel points of the cut contours
-        v.y() = 0.0;
-        moved = true;
-      }
-    }
-    rankine::Panel panel = moved ? rankine::Panel::from_vertices(corners) : p;
-    double highest = -1e300;
-    for (int k = 0; k < panel.num_vertices; ++k)
-      highest = std::max(highest, panel.vertices[static_cast<std::size_t>(k)].z());
-    if (corners.size() == 4 && highest > 0.0) {
-      for (const auto& triangle : {std::vector<core::Vec3>{corners[0], corners[1], corners[2]},
-                                   std::vector<core::Vec3>{corners[0], corners[2], corners[3]}}) {
-        const double twice_area = (triangle[1] - triangle[0]).cross(triangle[2] - triangle[0]).norm();
-        if (twice_area > 1e-12 * p.area) body.push_back(rankine::Panel::from_vertices(triangle));
-      }
-    } else {
-      body.push_back(panel);
-    }
-  }
-  setup.body = std::move(body);
+  // 2 m sphere) and the keel points within 2e-5 m of y = 0: snapped within 1e-5 (1e-4) of the hull
+  // size onto the waterplane (centreplane).
+  setup.body = rankine_panels(wetted.mesh, nullptr, 1e-5 * placed_hull.bounding_box().extent().norm());
   std::vector<std::size_t> fs_faces;
   setup.free_surface = rankine_panels(grid.mesh.mesh, &fs_faces);
   for (auto& p : setup.free_surface) {
@@ -124,9 +123,184 @@ HullRadiationSetup hull_radiation_setup(const geometry::HullMesh& placed_hull,
   const double nu_max = settings.beach_strength / time_scale;
   for (std::size_t i = 0; i < fs_faces.size(); ++i)
     o.beach_damping[static_cast<Eigen::Index>(i)] = nu_max * grid.damping[fs_faces[i]];
-  o.filter_rings = 0;  // the low-pass filter needs one structured grid (patches here): off
+  o.filter_rings = 0;  // one polar grid: not here; the patches are filtered one by one instead
+  // Each free-surface patch is a structured block (panel (i, j) = first + i·num_v + j); a patch
+  // whose faces were not all kept (degenerate faces dropped) is left unfiltered.
+  std::vector<long long> rankine_index(grid.mesh.mesh.num_panels(), -1);
+  for (std::size_t k = 0; k < fs_faces.size(); ++k) rankine_index[fs_faces[k]] = static_cast<long long>(k);
+  for (const auto& patch : grid.mesh.patches) {
+    const std::size_t count = patch.num_u * patch.num_v;
+    if (count == 0 || patch.num_u < 3 || patch.num_v < 3) continue;
+    const long long first = rankine_index[patch.first_panel];
+    bool contiguous = first >= 0;
+    for (std::size_t k = 1; contiguous && k < count; ++k)
+      contiguous = rankine_index[patch.first_panel + k] == first + static_cast<long long>(k);
+    if (!contiguous) continue;
+    o.filter_patches.push_back(rankine::FilterPatch{
+        first, rankine::StructuredGrid{static_cast<int>(patch.num_u), static_cast<int>(patch.num_v),
+                                       rankine::Parity::none, rankine::Parity::none, false}});
+  }
   o.echo_time_constant = 0.0;
   return setup;
+}
+
+}  // namespace hydroflex::cases
+
+// ---------------------------------------------------------------------------------------------
+// `case: radiation` with a `hull:` block.
+
+namespace hydroflex::cases {
+
+namespace {
+
+struct HullRadiationInput {
+  geometry::HullInput hull;
+  FloatingCondition condition;
+  geometry::HydrostaticsInput water;
+  HullRadiationSettings settings;
+  std::vector<rankine::RigidDof> dofs;
+  std::vector<double> frequencies;  // rad/s; empty: kL = 2 … 30
+  bool allow_unstable_time_step = false;
+  std::string case_file;
+  std::string case_text;
+};
+
+class HullRadiationRun final : public PreparedRun {
+ public:
+  explicit HullRadiationRun(HullRadiationInput input) : input_(std::move(input)) {}
+
+  core::RunSummary run(const RunContext& context) override {
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t warnings_before = core::warning_count();
+    const FloatingHull floating = float_hull(input_.hull, input_.condition, input_.water);
+    // Rotations about the hydrostatic reference point (hydrostatics.reference_x) on the waterplane.
+    const double x_ref = floating.hydrostatics.reference_x;
+    const auto placed = floating.placed.translated(core::Vec3(-x_ref, 0.0, 0.0));
+    HullRadiationSetup setup = hull_radiation_setup(placed, input_.settings, input_.water.gravity);
+    auto& options = setup.options;
+    options.dofs = input_.dofs;
+    options.density = input_.water.density;
+    options.allow_unstable_time_step = input_.allow_unstable_time_step;
+    const double length = setup.waterline_length;
+    if (input_.frequencies.empty()) {
+      for (int i = 0; i < 29; ++i)
+        options.frequencies.push_back(std::sqrt((2.0 + i) * input_.water.gravity / length));
+    } else {
+      options.frequencies = input_.frequencies;
+    }
+    const double omega_min = *std::min_element(options.frequencies.begin(), options.frequencies.end());
+    const double longest = 2.0 * core::kPi * input_.water.gravity / (omega_min * omega_min);
+    const double beach = input_.settings.free_surface.damping_lengths * length;
+    if (longest > 1.5 * beach) {
+      core::warn(
+          "radiation: the longest wave (omega = {:.4g} rad/s, wavelength {:.4g} m) exceeds 1.5 x the damping "
+          "zone width {:.4g} m: expect reflections at the lowest frequencies (enlarge "
+          "free_surface.damping_lengths and the extents)",
+          omega_min, longest, beach);
+    }
+    spdlog::info(
+        "radiation: hull {}, L = {:.4g} m, {} body + {} free-surface panels (half), dt = {:.4g} s, {:.4g} s",
+        floating.hull.mesh.name(), length, setup.body.size(), setup.free_surface.size(), options.time_step,
+        options.duration);
+    rankine::RadiationResult result;
+    try {
+      result = rankine::compute_radiation(setup.body, setup.free_surface, options);
+    } catch (const core::InputError& e) {
+      std::vector<core::InputProblem> problems = e.problems();
+      for (auto& p : problems) {
+        if (p.file.empty()) p.file = input_.case_file;
+        if (p.key_path == "time_step" || p.key_path == "duration") p.key_path = "time." + p.key_path;
+      }
+      throw core::InputError(std::move(problems));
+    }
+    io::ResultsWriter writer(context.output_directory, {"radiation", input_.case_file, input_.case_text,
+                                                        "radiation: added mass and damping of a hull"});
+    write_radiation_results(writer, result, {"kL", "deep-water wavenumber times waterline length"}, length,
+                            input_.water.gravity);
+    core::RunSummary summary;
+    summary.case_kind = "radiation";
+    summary.steps = static_cast<std::size_t>(result.steps);
+    summary.notes.push_back(fmt::format(
+        "hull {}: L = {:.4g} m, displacement {:.6g} kg; rotations about x = {:.4g} m (earth frame, the "
+        "hydrostatic reference point) on the waterplane",
+        floating.hull.mesh.name(), length, floating.hydrostatics.displacement_mass, x_ref));
+    summary.notes.push_back(fmt::format(
+        "{} memory unknowns per parity group; assembly {:.2f} s, LU {:.2f} s, marching {:.2f} s",
+        result.unknowns, result.assembly_seconds, result.factorisation_seconds, result.marching_seconds));
+    summary.notes.push_back(
+        fmt::format("time step {:.4g} s (stability limit {:.4g} s, grid estimate {:.4g} s)",
+                    options.time_step, result.stable_time_step, setup.estimated_stable_time_step));
+    for (std::size_t d = 0; d < result.dofs.size(); ++d) {
+      const auto i = static_cast<Eigen::Index>(d);
+      summary.notes.push_back(fmt::format("A_inf {} = {:.6g} (SI)", rankine::dof_name(result.dofs[d]),
+                                          result.added_mass_infinite(i, i)));
+    }
+    writer.finish(summary);
+    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.warnings = core::warning_count() - warnings_before;
+    summary.notes.push_back("results: " + writer.path().string());
+    return summary;
+  }
+
+  std::vector<std::string> check_report() const override {
+    return {
+        "radiation (hull): the free-surface grid and its stability estimate c(alpha, F_h) sqrt(h_x/g) are "
+        "built by `run` (and by `hydroflex mesh`, which writes the per-patch report); `run` computes the "
+        "exact limit 2/sqrt(g lambda_max) before marching"};
+  }
+
+ private:
+  HullRadiationInput input_;
+};
+
+}  // namespace
+
+std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::CaseNode root) {
+  HullRadiationInput in;
+  in.case_file = doc.display_name();
+  in.case_text = doc.resolved_text();
+  if (root.has("body")) root.problem("body", "give either `body:` (built-in shape) or `hull:`, not both");
+  in.hull = read_hull_block(root.required_section("hull"));
+  in.condition = read_condition_block(root.required_section("condition"), doc.display_name());
+  in.water = read_water_block(root.section("water"));
+  for (const auto& name : root.text_list("dofs")) {
+    try {
+      in.dofs.push_back(rankine::dof_from_name(name));
+    } catch (const core::InputError& e) {
+      root.problem("dofs", e.problems().front().message);
+    }
+  }
+  if (!root.has("dofs"))
+    in.dofs = {rankine::RigidDof::surge, rankine::RigidDof::heave, rankine::RigidDof::pitch};
+  if (in.dofs.empty() && root.has("dofs"))
+    root.problem("dofs", "expected at least one of surge, sway, heave, roll, pitch, yaw");
+  const HullRadiationSettings defaults;
+  auto& s = in.settings;
+  auto panels = root.section("panels");
+  s.hull.num_stations = static_cast<std::size_t>(panels.integer("stations", 40, 4, 2000));
+  s.hull.num_girth = static_cast<std::size_t>(panels.integer("girth", 10, 2, 500));
+  panels.finish();
+  auto fs = root.section("free_surface");
+  auto& f = s.free_surface;
+  f.upstream_lengths = fs.number("upstream_lengths", 4.0, io::NumberRange::positive(), "ship lengths");
+  f.downstream_lengths = fs.number("downstream_lengths", 4.0, io::NumberRange::positive(), "ship lengths");
+  f.side_lengths = fs.number("side_lengths", 4.0, io::NumberRange::positive(), "ship lengths");
+  f.damping_lengths = fs.number("damping_lengths", 2.0, io::NumberRange::positive(), "ship lengths");
+  f.panels_per_length = fs.number("panels_per_length", 20.0, io::NumberRange::open(2.0, 1000.0));
+  f.num_side = static_cast<std::size_t>(fs.integer("num_side", 30, 2, 2000));
+  f.stretching = fs.number("stretching", 1.1, io::NumberRange::open(1.0, 2.0));
+  s.beach_strength =
+      fs.number("beach_strength", defaults.beach_strength, io::NumberRange::non_negative(), "x sqrt(g/L)");
+  fs.finish();
+  auto time = root.section("time");
+  s.time_step = time.number("time_step", 0.0, io::NumberRange::non_negative(), "s");
+  s.duration = time.number("duration", 0.0, io::NumberRange::non_negative(), "s");
+  in.allow_unstable_time_step = time.boolean("allow_unstable_time_step", false);
+  time.finish();
+  in.frequencies = root.number_list("frequencies", io::NumberRange::positive());
+  for (const char* key : {"mesh", "sections"}) root.accept(key);  // `hydroflex mesh` blocks
+  if (!doc.ok()) return nullptr;
+  return std::make_unique<HullRadiationRun>(std::move(in));
 }
 
 }  // namespace hydroflex::cases

@@ -35,10 +35,13 @@ struct HullRadiationSetup {
 };
 
 /// Rankine panels of a geometry mesh (same vertex order and normal convention), one per face;
-/// faces with fewer than three distinct vertices are dropped (`kept`, if given, receives the face
-/// index of every panel).
+/// faces with fewer than three distinct vertices or no area are dropped (`kept`, if given,
+/// receives the face index of every panel). With `snap` > 0 (m), vertices within snap of z = 0
+/// (10 snap of y = 0) are moved onto those planes, and a warped quadrilateral whose projection
+/// onto its mean plane would rise above z = 0 (or cross y = 0) becomes two triangles.
 [[nodiscard]] std::vector<rankine::Panel> rankine_panels(const geometry::HullMesh& mesh,
-                                                         std::vector<std::size_t>* kept = nullptr);
+                                                         std::vector<std::size_t>* kept = nullptr,
+                                                         double snap = 0.0);
 
 /// `placed_hull`: earth frame, calm waterplane z = 0, port–starboard symmetric about y = 0.
 /// Throws core::InputError when the hull does not cross the waterplane or is not symmetric.

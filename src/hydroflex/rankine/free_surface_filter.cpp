@@ -92,4 +92,16 @@ void low_pass_filter(const StructuredGrid& grid, core::VectorX& field) {
   }
 }
 
+void low_pass_filter(const std::vector<FilterPatch>& patches, core::VectorX& field) {
+  for (const auto& patch : patches) {
+    const Eigen::Index size = static_cast<Eigen::Index>(patch.grid.num_rings) * patch.grid.num_sectors;
+    HYDROFLEX_VERIFY(
+        patch.first >= 0 && patch.first + size <= field.size(),
+        "filter patch " << patch.first << " + " << size << " beyond a field of " << field.size());
+    core::VectorX block = field.segment(patch.first, size);
+    low_pass_filter(patch.grid, block);
+    field.segment(patch.first, size) = block;
+  }
+}
+
 }  // namespace hydroflex::rankine

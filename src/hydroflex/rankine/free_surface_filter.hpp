@@ -8,6 +8,8 @@
 /// image with the field's parity, so the full stencil applies there.
 #pragma once
 
+#include <vector>
+
 #include "hydroflex/core/constants.hpp"
 #include "hydroflex/rankine/symmetry.hpp"
 
@@ -26,5 +28,15 @@ struct StructuredGrid {
 
 /// Filters `field` in place in both grid directions.
 void low_pass_filter(const StructuredGrid& grid, core::VectorX& field);
+
+/// One structured block of a free surface made of several (the patches around a ship): panels
+/// first … first + rings·sectors − 1 of the field, laid out as StructuredGrid says.
+struct FilterPatch {
+  Eigen::Index first = 0;
+  StructuredGrid grid;
+};
+
+/// Filters each patch of `field` in place (patch ends are open ends of the stencil).
+void low_pass_filter(const std::vector<FilterPatch>& patches, core::VectorX& field);
 
 }  // namespace hydroflex::rankine

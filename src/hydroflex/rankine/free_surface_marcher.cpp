@@ -93,6 +93,11 @@ FreeSurfaceState FreeSurfaceMarcher::compute(const VectorX& normal_velocity_sour
                    (1.0 + dt * nu_.array());
   next.potential = state_.potential - g * dt * next.elevation;
   next.step = state_.step + 1;
+  if (!options_.filter_patches.empty() && options_.filter_interval > 0 &&
+      next.step % options_.filter_interval == 0) {
+    low_pass_filter(options_.filter_patches, next.elevation);
+    low_pass_filter(options_.filter_patches, next.potential);
+  }
   if (options_.filter_grid && options_.filter_interval > 0 && next.step % options_.filter_interval == 0) {
     low_pass_filter(*options_.filter_grid, next.elevation);
     low_pass_filter(*options_.filter_grid, next.potential);

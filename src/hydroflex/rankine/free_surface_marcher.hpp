@@ -48,6 +48,9 @@ struct FreeSurfaceMarcherOptions {
   /// ν per free-surface coefficient (1/s), replacing the radial `beach` when not empty (grids
   /// around ships, whose beach follows the outer boundary of the patches).
   VectorX beach_damping;
+  /// Structured patches of a free surface made of several blocks (grids around ships), filtered
+  /// like filter_grid, every filter_interval steps.
+  std::vector<FilterPatch> filter_patches;
 };
 
 /// ζ at t_n and ψ at t_{n+½} on the free-surface panels.

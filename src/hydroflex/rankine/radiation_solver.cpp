@@ -147,6 +147,7 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
                                               options.beach,     options.allow_unstable_time_step,
                                               std::nullopt,      options.filter_interval};
     marcher_options.beach_damping = options.beach_damping;
+    marcher_options.filter_patches = options.filter_patches;
     if (options.filter_rings > 0) {
       // Quarter grid: sector 0 borders the plane y = 0, the last sector the plane x = 0; half grid:
       // both end sectors border the plane y = 0.

@@ -39,6 +39,8 @@ struct RadiationOptions {
   BeachOptions beach;
   /// ν per free-surface panel (1/s), replacing the radial `beach` when not empty.
   VectorX beach_damping;
+  /// Structured patches of a multi-block free surface for the low-pass filter (ships).
+  std::vector<FilterPatch> filter_patches;
   /// true: the stored meshes are the quarter x ≥ 0, y ≥ 0 (hemisphere); false: the half y ≥ 0 (ships).
   bool fore_aft_symmetric = true;
   /// Rings × sectors of the quarter free-surface grid for the low-pass filter (0 rings: no filter).

@@ -1,0 +1,19 @@
+# Radiation of the DTC post-Panamax container ship model (1:59.407) at its design draught,
+# zero speed, deep fresh water: A(ω), B(ω), A∞ for surge, heave and pitch by the time-domain
+# Rankine panel method through the ship path (section-cut mean wetted surface, free-surface
+# patches with a damping zone, half body with images about y = 0; constant panels).
+# Hull: Debian's openfoam-examples (installed by scripts/install-deps).
+#
+# Sample run:  hydroflex run examples/radiation_dtc.yaml -o out/radiation_dtc
+# Rotations are about the hydrostatic reference point on the waterplane (the run summary gives x).
+case: radiation
+hull:
+  file: /usr/share/doc/openfoam-examples/examples/resources/geometry/DTC-scaled.stl.gz
+  format: stl
+condition: {draft: 0.244, trim_deg: 0.0}
+water: {density: 1000.0}
+dofs: [surge, heave, pitch]
+panels: {stations: 40, girth: 10}
+free_surface: {upstream_lengths: 3.0, downstream_lengths: 3.0, side_lengths: 3.0, damping_lengths: 1.5,
+               panels_per_length: 16, num_side: 24}
+frequencies: [2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 7.0, 8.0]   # rad/s (λ/L ≈ 5.3 … 0.33)
