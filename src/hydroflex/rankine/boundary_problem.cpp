@@ -182,12 +182,12 @@ MatrixX BoundaryProblem::dirichlet_to_neumann_matrix() const {
   MatrixX result(nf, nf);
   // In column blocks: the work space is (N × block), not N × N_f.
   const Eigen::Index block = std::max<Eigen::Index>(1, options_.dirichlet_to_neumann_block);
-  const MatrixX collocation = MatrixX(free_surface_collocation_);
   for (Eigen::Index j0 = 0; j0 < nf; j0 += block) {
     const Eigen::Index m = std::min(block, nf - j0);
     MatrixX rhs(nb + nf, m);
     rhs.topRows(nb) = -body_fs_dipole_.middleCols(j0, m);
-    rhs.bottomRows(nf) = -2.0 * kPi * collocation.middleCols(j0, m);
+    // The block's columns of the sparse C_f (no dense copy of the whole N_f × N_f matrix).
+    rhs.bottomRows(nf) = -2.0 * kPi * MatrixX(free_surface_collocation_.middleCols(j0, m));
     lu_.solve_in_place(rhs);
     result.middleCols(j0, m) = rhs.bottomRows(nf);
   }
