@@ -37,10 +37,10 @@ enum class BasisKind { constant, bspline };
 
 /// End condition of a structured grid at one of its four edges.
 enum class GridEdge {
-  open,     ///< free edge: ghost by linear extrapolation, f₋₁ = 2f₀ − f₁ (zero second difference)
-  periodic, ///< the grid closes on itself (full circle): ghost = coefficient of the other end
-  plane_x,  ///< the edge lies on the symmetry plane x = 0: ghost = ±f₀ with the parity of Symmetry
-  plane_y,  ///< the edge lies on the symmetry plane y = 0: ghost = ±f₀ with the parity of Symmetry
+  open,      ///< free edge: ghost by linear extrapolation, f₋₁ = 2f₀ − f₁ (zero second difference)
+  periodic,  ///< the grid closes on itself (full circle): ghost = coefficient of the other end
+  plane_x,   ///< the edge lies on the symmetry plane x = 0: ghost = ±f₀ with the parity of Symmetry
+  plane_y,   ///< the edge lies on the symmetry plane y = 0: ghost = ±f₀ with the parity of Symmetry
 };
 
 /// Layout of a structured grid of panels: panel index = row · cols + col. Rows run along v,
@@ -100,22 +100,60 @@ class SurfaceBasis {
   /// (`panel_factor`, one value per panel; e.g. a component of the normal): w_c = Σ_p g_p ∬_p B_c dS.
   [[nodiscard]] VectorX integration_weights(const VectorX& panel_factor) const;
   /// Field value at parameter point (u, v) ∈ [−½, ½]² of a panel (constant: the coefficient).
-  [[nodiscard]] double value_on_panel(std::size_t panel, double u, double v, const VectorX& coefficients) const;
+  [[nodiscard]] double value_on_panel(std::size_t panel, double u, double v,
+                                      const VectorX& coefficients) const;
   /// Physical point of parameter (u, v) of a panel (bilinear map of its vertices).
   [[nodiscard]] Vec3 point_on_panel(std::size_t panel, double u, double v) const;
 
  private:
   /// One coefficient carried by a panel with the weights of the panel's 9 local pieces
   /// (piece index 3·(b + 1) + (a + 1) for b_a(u) b_b(v)); constant panels use piece 4 only.
+  /// The quadrature members are filled for B-splines only.
   struct PanelCoefficient {
     Eigen::Index coefficient = 0;
     std::array<double, 9> piece_weight{};
-    double integral = 0.0;  ///< ∬_panel B_c dS (the far-field monopole strength)
+    double integral = 0.0;        ///< ∬_panel B_c dS (the far-field monopole strength)
+    Vec3 moment = Vec3::Zero();   ///< ∬_panel B_c (x' − centroid) dS (far-field dipole correction)
+    double centroid_value = 0.0;  ///< B_c at the centroid's parameter point (subtracted near the panel)
+    std::array<double, 9> coarse_weight{};  ///< 3×3 Gauss: w_q J_q B_c(q) at coarse_points
+    std::array<double, 36> fine_weight{};  ///< 6×6 Gauss: w_q J_q (B_c(q) − centroid_value) at fine_points
   };
+  /// Bilinear map x(u, v) = origin + u·along_u + v·along_v + u·v·twist of a B-spline panel and its
+  /// precomputed quadrature points (constant panels leave it empty).
+  struct PanelGeometry {
+    Vec3 origin = Vec3::Zero();
+    Vec3 along_u = Vec3::Zero();
+    Vec3 along_v = Vec3::Zero();
+    Vec3 twist = Vec3::Zero();
+    double centroid_u = 0.0;       ///< parameter point of panel.centroid (≈ 0 for parallelograms)
+    double centroid_v = 0.0;       ///< (1/6 for a pole triangle)
+    double bounding_radius = 0.0;  ///< largest vertex distance from the centroid, m
+    std::array<Vec3, 9> coarse_points{};
+    std::array<Vec3, 36> fine_points{};
+
+    [[nodiscard]] Vec3 point(double u, double v) const {
+      return origin + u * along_u + v * along_v + u * v * twist;
+    }
+    [[nodiscard]] Vec3 d_du(double v) const { return along_u + v * twist; }
+    [[nodiscard]] Vec3 d_dv(double u) const { return along_v + u * twist; }
+    [[nodiscard]] double jacobian(double u, double v) const { return d_du(v).cross(d_dv(u)).norm(); }
+    /// Parameter point (clamped to the panel) of the point of the panel's plane closest to x.
+    [[nodiscard]] std::array<double, 2> parameter_of(const Vec3& x) const;
+  };
+  /// Near-field S_c, D_c of one panel at x (no images; `height` = n·(x − centroid), 0 in the plane)
+  /// by singularity subtraction: the constant part B_c(u0, v0) with the exact integral, the regular
+  /// rest by the split, graded quadrature around `nearest` = (u0, v0), the closest parameter point.
+  void near_singular_influences(std::size_t panel, const Vec3& x, double height,
+                                const std::array<double, 2>& nearest, std::array<double, 9>& source,
+                                std::array<double, 9>& dipole) const;
+  /// Shape values B_c(u, v) of every coefficient of a panel.
+  void shape_values(std::size_t panel, double u, double v, std::array<double, 9>& values) const;
+
   BasisKind kind_ = BasisKind::constant;
   Eigen::Index num_coefficients_ = 0;
   std::vector<Panel> panels_;
   std::vector<std::vector<PanelCoefficient>> panel_coefficients_;
+  std::vector<PanelGeometry> geometry_;  ///< B-splines only, one per panel
   Eigen::SparseMatrix<double> collocation_;
   std::shared_ptr<const void> collocation_lu_;  ///< Eigen::SparseLU, type-erased (kept out of the header)
 };
