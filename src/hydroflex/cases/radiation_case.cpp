@@ -347,6 +347,9 @@ std::unique_ptr<PreparedRun> prepare_radiation(io::CaseDocument& doc, io::CaseNo
   if (s.num_azimuth % 4 != 0)
     panels.problem("azimuth", fmt::format("expected a multiple of 4, found {}", s.num_azimuth));
   s.num_polar = static_cast<int>(panels.integer("polar", defaults.num_polar, 2, 256));
+  s.basis = panels.choice("basis", {"bspline", "constant"}, "bspline") == "constant"
+                ? rankine::BasisKind::constant
+                : rankine::BasisKind::bspline;
   panels.finish();
   auto fs = root.section("free_surface");
   const double outer =

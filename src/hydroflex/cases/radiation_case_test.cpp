@@ -51,9 +51,10 @@ frequencies: [1.0, 2.0, 3.0]
   EXPECT_EQ(file.labels("dof_i"), (std::vector<std::string>{"heave", "surge"}));
   EXPECT_EQ(file.values("omega"), (std::vector<double>{1.0, 2.0, 3.0}));
   const auto a_inf = file.values("added_mass_inf");
-  // Heave A∞ = 0.5ρV for a = 2 m (exact); 16 × 4 panels: 4 % (boundary_problem_test's coarse level).
+  // Heave A∞ = 0.5ρV for a = 2 m (exact); 16 × 4 panels with the default B-splines: −4.54 %
+  // (boundary_problem_test's coarse level, order 2 under refinement); bound 5 %.
   const double half_rho_v = 0.5 * 1000.0 * 2.0 / 3.0 * core::kPi * 8.0;
-  EXPECT_NEAR(a_inf[0] / half_rho_v, 1.0, 0.045);
+  EXPECT_NEAR(a_inf[0] / half_rho_v, 1.0, 0.05);
   EXPECT_EQ(a_inf[1], 0.0);  // heave–surge: uncoupled by symmetry
   EXPECT_EQ(file.variable_attribute("added_mass", "units"), "kg");
 }

@@ -32,6 +32,9 @@ RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind) {
   if (s.num_azimuth % 4 != 0)
     panels.problem("azimuth", fmt::format("expected a multiple of 4, found {}", s.num_azimuth));
   s.num_polar = static_cast<int>(panels.integer("polar", defaults.num_polar, 2, 256));
+  s.basis = panels.choice("basis", {"bspline", "constant"}, "bspline") == "constant"
+                ? rankine::BasisKind::constant
+                : rankine::BasisKind::bspline;
   panels.finish();
   auto fs = root.section("free_surface");
   const bool radius_ok = std::isfinite(s.radius) && s.radius > 0.0;

@@ -18,14 +18,24 @@ namespace {
 
 using core::kPi;
 
+/// A_ij = ρ·copies·∬ N_j n_i dS through the problem's basis (coefficients of the body data from the
+/// centroid values of n_j; force weights ∬ n_i B_c dS).
 double added_mass(const BoundaryProblem& problem, RigidDof i, RigidDof j, double density) {
-  const VectorX nj = generalized_normal(problem.body(), j);
-  const VectorX ni = generalized_normal(problem.body(), i);
-  const auto solution = problem.solve(nj, VectorX());
-  double sum = 0.0;
-  for (Eigen::Index k = 0; k < nj.size(); ++k)
-    sum += solution.body_potential[k] * ni[k] * problem.body()[static_cast<std::size_t>(k)].area;
-  return density * sum * problem.symmetry().body_copies();
+  const SurfaceBasis& basis = problem.body_basis();
+  const VectorX nj = basis.coefficients_from_values(generalized_normal(problem.body(), j));
+  const VectorX wi = basis.integration_weights(generalized_normal(problem.body(), i));
+  return density * wi.dot(problem.solve(nj, VectorX()).body_potential) * problem.symmetry().body_copies();
+}
+
+/// The local (odd z image) problem of the quarter hemisphere with `basis`.
+BoundaryProblem local_hemisphere_problem(int azimuth, int polar, Symmetry symmetry, BasisKind basis) {
+  BoundaryProblemOptions options;
+  options.basis = basis;
+  options.body_grid =
+      GridTopology{polar, azimuth / 4, GridEdge::open, GridEdge::open, GridEdge::plane_y, GridEdge::plane_x};
+  return BoundaryProblem(
+      hemisphere_panels(HemisphereMeshOptions{1.0, azimuth, polar, false, MeshPart::quarter}), {}, symmetry,
+      options);
 }
 
 TEST(BoundaryProblem, RowSumsOfDipoleMatrixOnClosedSphereAreTwoPi) {
@@ -97,6 +107,34 @@ TEST(BoundaryProblem, HemisphereLocalHeaveAddedMassIsHalfDisplacedMass) {
   EXPECT_GT(order, 1.5);
   std::printf("hemisphere a0_33 relative errors %.3e %.3e %.3e, observed order %.2f\n", errors[0], errors[1],
               errors[2], order);
+}
+
+// The same with the bi-quadratic B-spline basis: measured relative errors 4.54e-2, 1.16e-2, 2.78e-3
+// (16 × 4, 32 × 8, 64 × 16 quarter-grid panels), order 2.06 — as constant panels: the flat-panel
+// geometry (O(h²) faceting of the sphere) dominates, not the basis. Bounds: < 0.5 % on the fine
+// mesh, order > 1.8. Surge a0_11 on 64 × 16: 0.27385 (constant panels 0.27507; Hulme 0.2732).
+TEST(BoundaryProblem, HemisphereLocalHeaveAddedMassConvergesWithBSplines) {
+  const double density = 1025.0;
+  const double volume = 2.0 / 3.0 * kPi;
+  std::vector<double> errors;
+  for (const int refinement : {1, 2, 4}) {
+    const auto problem =
+        local_hemisphere_problem(16 * refinement, 4 * refinement,
+                                 Symmetry{Parity::even, Parity::even, Parity::odd}, BasisKind::bspline);
+    errors.push_back(std::abs(
+        added_mass(problem, RigidDof::heave, RigidDof::heave, density) / (0.5 * density * volume) - 1.0));
+  }
+  const double order = std::log2(errors[1] / errors[2]);
+  std::printf("hemisphere a0_33 with B-splines: relative errors %.3e %.3e %.3e, observed order %.2f\n",
+              errors[0], errors[1], errors[2], order);
+  EXPECT_LT(errors.back(), 0.005);
+  EXPECT_GT(order, 1.8);
+  // Surge with B-splines on 64 × 16: Hulme μ11(∞) = 0.2732, 2 % as for constant panels.
+  const auto surge =
+      local_hemisphere_problem(64, 16, Symmetry{Parity::odd, Parity::even, Parity::odd}, BasisKind::bspline);
+  const double mu = added_mass(surge, RigidDof::surge, RigidDof::surge, density) / (density * volume);
+  std::printf("hemisphere a0_11/(rho V) with B-splines = %.5f (Hulme 0.2732)\n", mu);
+  EXPECT_NEAR(mu, 0.2732, 0.02 * 0.2732);
 }
 
 // Surge: no closed form; Hulme (1982) lists μ11(∞) = 0.2732 and WAMIT gives 0.2742 (references.md

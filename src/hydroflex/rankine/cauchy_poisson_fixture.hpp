@@ -53,18 +53,25 @@ inline double cauchy_poisson_exact(double r, double t, double amplitude, double 
   return amplitude * sigma * sigma / 2.0 * sum * dk / 3.0;
 }
 
-struct CauchyPoissonRun {
-  double max_error = 0.0;  ///< max over the probes and times, relative to A
-};
-
 /// Layout of square_grid(): rows along x from the plane x = 0, columns along y from y = 0.
 inline GridTopology square_grid_topology(double length, double h) {
   const int n = static_cast<int>(std::lround(length / h));
   return GridTopology{n, n, GridEdge::plane_x, GridEdge::open, GridEdge::plane_y, GridEdge::open};
 }
 
-inline CauchyPoissonRun run_cauchy_poisson(double h, double dt, BasisKind basis = BasisKind::constant) {
-  const double sigma = 1.0, amplitude = 1.0, length = 8.0;
+struct CauchyPoissonRun {
+  double max_error = 0.0;       ///< max over the probes and times, relative to A
+  std::vector<double> samples;  ///< ζ/A at the probes and times (probe-major within each time)
+};
+
+/// Marches the Gaussian hump on the quarter square grid of side `length` (default 8 m) and samples
+/// ζ at three probes on the diagonal (r ≈ 0.35, 1.4, 2.5 m) every 0.5 s up to 2.5 s. Constant
+/// panels: at the centroids of the panels on the diagonal (their value); B-splines: at the fixed
+/// points r = 0.35, 1.4, 2.5 m exactly (the spline evaluated there), so that solutions on different
+/// grids can be compared point by point.
+inline CauchyPoissonRun run_cauchy_poisson(double h, double dt, BasisKind basis = BasisKind::constant,
+                                           double length = 8.0) {
+  const double sigma = 1.0, amplitude = 1.0;
   const auto panels = square_grid(length, h);
   BoundaryProblemOptions options;
   options.body_normal_data = false;
@@ -80,12 +87,24 @@ inline CauchyPoissonRun run_cauchy_poisson(double h, double dt, BasisKind basis 
   }
   const SurfaceBasis& fs_basis = problem.free_surface_basis();
   marcher.initialize(fs_basis.coefficients_from_values(zeta0), VectorX::Zero(nf));
-  // Probes: the panels whose centroids lie on the diagonal at r ≈ 0.35, 1.4, 2.5 m.
-  std::vector<Eigen::Index> probes;
+  // Probe panels and their parameter points (row along x: v, column along y: u).
+  struct Probe {
+    std::size_t panel;
+    double u, v, r;
+  };
+  std::vector<Probe> probes;
   const int n = static_cast<int>(std::lround(length / h));
   for (const double r : {0.35, 1.4, 2.5}) {
-    const int i = static_cast<int>(std::floor(r / std::sqrt(2.0) / h));
-    probes.push_back(static_cast<Eigen::Index>(i) * n + i);
+    const double x = r / std::sqrt(2.0);
+    const int i = static_cast<int>(std::floor(x / h));
+    const auto panel = static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i);
+    if (basis == BasisKind::constant) {
+      const Vec3& c = panels[panel].centroid;
+      probes.push_back({panel, 0.0, 0.0, std::hypot(c.x(), c.y())});
+    } else {
+      const double local = x / h - (i + 0.5);
+      probes.push_back({panel, local, local, r});
+    }
   }
   CauchyPoissonRun run;
   // Until t = 2.5 s: the fastest significant waves (k ≈ 0.3/σ², c_g ≈ 2.9 m/s) reach the edge at
@@ -94,14 +113,22 @@ inline CauchyPoissonRun run_cauchy_poisson(double h, double dt, BasisKind basis 
   for (long long s = 1; s <= steps; ++s) {
     marcher.commit(marcher.compute());
     if (s % static_cast<long long>(std::lround(0.5 / dt)) != 0) continue;
-    const VectorX zeta = fs_basis.values_at_centroids(marcher.state().elevation);
-    for (const auto p : probes) {
-      const Vec3& c = panels[static_cast<std::size_t>(p)].centroid;
-      const double exact = cauchy_poisson_exact(std::hypot(c.x(), c.y()), marcher.time(), amplitude, sigma);
-      run.max_error = std::max(run.max_error, std::abs(zeta[p] - exact) / amplitude);
+    for (const auto& p : probes) {
+      const double value = fs_basis.value_on_panel(p.panel, p.u, p.v, marcher.state().elevation);
+      const double exact = cauchy_poisson_exact(p.r, marcher.time(), amplitude, sigma);
+      run.max_error = std::max(run.max_error, std::abs(value - exact) / amplitude);
+      run.samples.push_back(value / amplitude);
     }
   }
   return run;
+}
+
+/// Largest difference of two runs' samples (same probes and times).
+inline double max_difference(const CauchyPoissonRun& a, const CauchyPoissonRun& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < std::min(a.samples.size(), b.samples.size()); ++i)
+    d = std::max(d, std::abs(a.samples[i] - b.samples[i]));
+  return d;
 }
 
 }  // namespace hydroflex::rankine::testing

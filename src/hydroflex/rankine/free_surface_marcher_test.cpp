@@ -34,6 +34,32 @@ TEST(FreeSurfaceMarcher, CauchyPoissonGaussianHumpConvergesToExactLinearSolution
   EXPECT_GT(order, 1.0);              // measured 1.28
 }
 
+// The same with the seed's bi-quadratic B-splines (probes at fixed points, the spline evaluated
+// there; Δt = h/10 s so that the samples fall on the same times on every grid). Against the exact
+// infinite-sea solution the error stalls at a floor set by the truncation of the free surface at
+// 8 m, not by the panels: 9.3e-3, 5.1e-3, 4.5e-3 for h = 0.5, 0.25, 0.125, and 2.4e-3 at h = 0.25
+// on a 12 m sheet. The discretisation itself converges at third order: the differences between
+// successive grids on the same sheet, 6.8e-3 and 9.9e-4, give an observed order of 2.77.
+// Bounds: difference order > 2.2 (quadratic splines: 2 to 3), the floor below 5e-3, and the
+// larger sheet lowering the h = 0.25 error by more than a third.
+TEST(FreeSurfaceMarcher, CauchyPoissonWithBSplinesConvergesAtSecondOrderOrBetter) {
+  const auto coarse = run_cauchy_poisson(0.5, 0.05, BasisKind::bspline);
+  const auto fine = run_cauchy_poisson(0.25, 0.025, BasisKind::bspline);
+  const auto finest = run_cauchy_poisson(0.125, 0.0125, BasisKind::bspline);
+  const auto wide = run_cauchy_poisson(0.25, 0.025, BasisKind::bspline, 12.0);
+  const double d1 = testing::max_difference(coarse, fine);
+  const double d2 = testing::max_difference(fine, finest);
+  const double order = std::log2(d1 / d2);
+  std::printf(
+      "Cauchy-Poisson B-splines max error/A: h=0.5 %.4e, 0.25 %.4e, 0.125 %.4e (12 m sheet, h=0.25: "
+      "%.4e); grid differences %.4e, %.4e: observed order %.2f\n",
+      coarse.max_error, fine.max_error, finest.max_error, wide.max_error, d1, d2, order);
+  EXPECT_GT(order, 2.2);
+  EXPECT_LT(finest.max_error, 5e-3);
+  EXPECT_LT(wide.max_error, 0.67 * fine.max_error);
+  EXPECT_LT(coarse.max_error, 0.5 * run_cauchy_poisson(0.5, 0.05).max_error);  // constant panels: 3.2e-2
+}
+
 TEST(FreeSurfaceMarcher, TimeStepBeyondStabilityLimitIsRejectedWithTheLimit) {
   BoundaryProblemOptions options;
   options.body_normal_data = false;
@@ -71,6 +97,22 @@ TEST(FreeSurfaceMarcher, SawToothGrowsJustBeyondTheLimitAndStaysBoundedJustBelow
   };
   EXPECT_LT(growth(0.98 * limit), 10.0);  // neutrally stable: bounded (transients only)
   EXPECT_GT(growth(1.05 * limit), 1e3);   // beyond: exponential growth of the saw-tooth
+}
+
+// The stability limit with B-splines on a square grid against Kring's analysis (method.md §3.3,
+// α = 1, F_h ≤ 1: Δt_max √(g/h) = 0.965 on an infinite uniform grid), and the saw-tooth growth
+// just beyond it.
+TEST(FreeSurfaceMarcher, BSplineStabilityLimitMatchesKringsAnalysis) {
+  BoundaryProblemOptions options;
+  options.body_normal_data = false;
+  options.basis = BasisKind::bspline;
+  options.free_surface_grid = testing::square_grid_topology(8.0, 0.5);
+  const BoundaryProblem problem({}, square_grid(8.0, 0.5), Symmetry{Parity::even, Parity::even, Parity::none},
+                                options);
+  const double limit = FreeSurfaceMarcher(problem, testing::marcher_options(1e-3)).stable_time_step();
+  const double factor = limit * std::sqrt(kGravity / 0.5);
+  std::printf("B-splines: stable dt sqrt(g/h) = %.4f (Kring 0.965)\n", factor);
+  EXPECT_NEAR(factor, 0.965, 0.03 * 0.965);  // measured 0.975 (+1.0 %: 16 × 16 quarter grid, open edges)
 }
 
 TEST(FreeSurfaceFilter, RemovesSawToothAndKeepsSmoothWaves) {

@@ -21,7 +21,7 @@ struct HemisphereRadiationSettings {
   double time_step = 0.125;               ///< × √(a/g)  (0.04 s for a = 1 m)
   double duration = 125.0;                ///< × √(a/g)  (40 s for a = 1 m)
   int filter_interval = 20;               ///< steps between two low-pass filters (0: none)
-  BasisKind basis = BasisKind::constant;  ///< constant panels or bi-quadratic B-splines
+  BasisKind basis = BasisKind::bspline;  ///< bi-quadratic B-splines (the seed's basis) or constant panels
 
   void validate() const;
 };

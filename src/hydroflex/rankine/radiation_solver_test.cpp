@@ -245,8 +245,8 @@ TEST(RadiationSolver, RejectsBodyOutsideTheQuarterAndBadOptions) {
 // The half-body path (images about y = 0 only, as for ships) must reproduce the quarter path
 // (images about x = 0 and y = 0) on the same, mirror-symmetric hemisphere: the two systems differ
 // only by the order of summation of the same panel integrals, so the impulse responses agree to
-// round-off (1e-9 of their peak; measured ~1e-13). Filter included (both ends of the half grid are
-// mirrored about y = 0).
+// round-off (1e-9 of their peak). Filter and the default B-spline basis included (both ends of the
+// half grids are mirrored about y = 0; the quarter's x = 0 end becomes interior).
 TEST(RadiationSolver, HalfBodyPathReproducesQuarterPath) {
   HemisphereRadiationSettings settings;
   settings.num_azimuth = 16;
@@ -259,6 +259,16 @@ TEST(RadiationSolver, HalfBodyPathReproducesQuarterPath) {
   quarter.options.echo_time_constant = 0.0;
   auto half_options = quarter.options;
   half_options.fore_aft_symmetric = false;
+  // Half grids: both azimuthal ends lie on the plane y = 0 (B-spline mirror ghosts there).
+  const int half_sectors = num_sectors(settings.num_azimuth, MeshPart::half);
+  half_options.boundary.body_grid = GridTopology{settings.num_polar, half_sectors,      GridEdge::open,
+                                                 GridEdge::open,     GridEdge::plane_y, GridEdge::plane_y};
+  half_options.boundary.free_surface_grid = GridTopology{quarter.options.boundary.free_surface_grid->rows,
+                                                         half_sectors,
+                                                         GridEdge::open,
+                                                         GridEdge::open,
+                                                         GridEdge::plane_y,
+                                                         GridEdge::plane_y};
   half_options.filter_sectors = num_sectors(settings.num_azimuth, MeshPart::half);
   half_options.filter_rings = quarter.options.filter_rings;
   const auto half_body = hemisphere_panels(HemisphereMeshOptions{1.0, 16, 4, false, MeshPart::half});
