@@ -84,7 +84,8 @@ BoundaryProblem::BoundaryProblem(std::vector<Panel> body, std::vector<Panel> fre
   MatrixX body_source_t;
   if (options_.body_normal_data) body_source_t = MatrixX::Zero(nb, n);
   pattern_source_ = MatrixX::Zero(n, np);
-  body_fs_dipole_ = MatrixX::Zero(nb, nf);
+  const bool store_dipole = options_.store_free_surface_dipole;
+  if (store_dipole) body_fs_dipole_ = MatrixX::Zero(nb, nf);
   const Eigen::SparseMatrix<double>& body_collocation = body_basis_.collocation();
   double max_fs_fs_dipole = 0.0;
 #pragma omp parallel reduction(max : max_fs_fs_dipole)
@@ -110,7 +111,7 @@ BoundaryProblem::BoundaryProblem(std::vector<Panel> body, std::vector<Panel> fre
         for (const auto& c : influences) {
           lhs_t(nb + c.coefficient, i) -= c.source;
           if (body_row) {
-            body_fs_dipole_(i, c.coefficient) += c.dipole;
+            if (store_dipole) body_fs_dipole_(i, c.coefficient) += c.dipole;
           } else {
             max_fs_fs_dipole = std::max(max_fs_fs_dipole, std::abs(c.dipole));
           }
@@ -142,7 +143,15 @@ VectorX BoundaryProblem::solve_rhs(VectorX rhs, const VectorX& free_surface_pote
   if (free_surface_potential.size() > 0) {
     HYDROFLEX_VERIFY(free_surface_potential.size() == nf,
                      "free-surface data of size " << free_surface_potential.size());
-    rhs.head(nb).noalias() -= body_fs_dipole_ * free_surface_potential;
+    if (options_.store_free_surface_dipole) {
+      rhs.head(nb).noalias() -= body_fs_dipole_ * free_surface_potential;
+    } else {
+      const Eigen::Index block = std::max<Eigen::Index>(1, options_.dirichlet_to_neumann_block);
+      for (Eigen::Index j0 = 0; j0 < nf; j0 += block) {
+        const Eigen::Index m = std::min(block, nf - j0);
+        rhs.head(nb).noalias() -= free_surface_dipole_columns(j0, m) * free_surface_potential.segment(j0, m);
+      }
+    }
     rhs.tail(nf) -= 2.0 * kPi * (free_surface_collocation_ * free_surface_potential);
   }
   lu_.solve_in_place(rhs);
@@ -185,7 +194,7 @@ MatrixX BoundaryProblem::dirichlet_to_neumann_matrix() const {
   for (Eigen::Index j0 = 0; j0 < nf; j0 += block) {
     const Eigen::Index m = std::min(block, nf - j0);
     MatrixX rhs(nb + nf, m);
-    rhs.topRows(nb) = -body_fs_dipole_.middleCols(j0, m);
+    rhs.topRows(nb) = -free_surface_dipole_columns(j0, m);
     // The block's columns of the sparse C_f (no dense copy of the whole N_f × N_f matrix).
     rhs.bottomRows(nf) = -2.0 * kPi * MatrixX(free_surface_collocation_.middleCols(j0, m));
     lu_.solve_in_place(rhs);
@@ -195,16 +204,57 @@ MatrixX BoundaryProblem::dirichlet_to_neumann_matrix() const {
 }
 
 VectorX BoundaryProblem::adjoint_body_functional(const VectorX& body_weights) const {
+  return adjoint_body_functionals(body_weights).col(0);
+}
+
+MatrixX BoundaryProblem::adjoint_body_functionals(const MatrixX& body_weights) const {
   const Eigen::Index nb = num_body();
   const Eigen::Index nf = num_free_surface();
-  HYDROFLEX_VERIFY(body_weights.size() == nb, "body weights of size " << body_weights.size());
+  HYDROFLEX_VERIFY(body_weights.rows() == nb, "body weights of size " << body_weights.rows());
   // w·ψ_b = wᵀ E_b A⁻¹ (−F ψ_f) with F = [D_bf; 2π C_f]  ⇒  u = −Fᵀ A⁻ᵀ E_bᵀ w.
-  VectorX y = VectorX::Zero(nb + nf);
-  y.head(nb) = body_weights;
+  MatrixX y = MatrixX::Zero(nb + nf, body_weights.cols());
+  y.topRows(nb) = body_weights;
   lu_.solve_in_place(y, /*transpose=*/true);
-  VectorX u = -(body_fs_dipole_.transpose() * y.head(nb));
-  u -= 2.0 * kPi * (free_surface_collocation_.transpose() * y.tail(nf));
+  MatrixX u = -2.0 * kPi * (free_surface_collocation_.transpose() * y.bottomRows(nf));
+  if (options_.store_free_surface_dipole) {
+    u.noalias() -= body_fs_dipole_.transpose() * y.topRows(nb);
+  } else {
+    const Eigen::Index block = std::max<Eigen::Index>(1, options_.dirichlet_to_neumann_block);
+    for (Eigen::Index j0 = 0; j0 < nf; j0 += block) {
+      const Eigen::Index m = std::min(block, nf - j0);
+      u.middleRows(j0, m).noalias() -= free_surface_dipole_columns(j0, m).transpose() * y.topRows(nb);
+    }
+  }
   return u;
+}
+
+MatrixX BoundaryProblem::free_surface_dipole_columns(Eigen::Index first, Eigen::Index count) const {
+  if (options_.store_free_surface_dipole) return body_fs_dipole_.middleCols(first, count);
+  const Eigen::Index nb = num_body();
+  MatrixX block = MatrixX::Zero(nb, count);
+  const auto images = symmetry_.images();
+  // Only the free-surface panels that carry a coefficient of the block contribute.
+  std::vector<std::size_t> panels;
+  for (std::size_t p = 0; p < free_surface_.size(); ++p) {
+    const auto [lo, hi] = free_surface_basis_.coefficient_range(p);
+    if (hi >= first && lo < first + count) panels.push_back(p);
+  }
+#pragma omp parallel
+  {
+    std::vector<CoefficientInfluence> influences;
+#pragma omp for schedule(dynamic, 8)
+    for (Eigen::Index i = 0; i < nb; ++i) {
+      const Vec3& x = body_[static_cast<std::size_t>(i)].centroid;
+      for (const std::size_t p : panels) {
+        free_surface_basis_.panel_influences(p, x, images, options_.integrals, influences);
+        for (const auto& c : influences) {
+          if (c.coefficient >= first && c.coefficient < first + count)
+            block(i, c.coefficient - first) += c.dipole;
+        }
+      }
+    }
+  }
+  return block;
 }
 
 double BoundaryProblem::potential_at(const Vec3& point, const VectorX& body_potential,

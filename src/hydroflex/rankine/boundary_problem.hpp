@@ -52,6 +52,11 @@ struct BoundaryProblemOptions {
   std::optional<GridTopology> free_surface_grid;
   /// Columns of the Dirichlet-to-Neumann matrix formed per back-substitution (bounds the memory).
   Eigen::Index dirichlet_to_neumann_block = 256;
+  /// Keep the body rows of the free-surface dipole block D_bf (N_b × N_f). false: its columns are
+  /// recomputed block by block from the panel integrals whenever needed — cheap for the
+  /// explicit-operator path (formed once for the Dirichlet-to-Neumann matrix and the adjoint), slow
+  /// for solve() with free-surface data; the peak memory of that path is then LU + N_f².
+  bool store_free_surface_dipole = true;
 };
 
 /// Body potential and free-surface normal derivative of one solve.
@@ -93,6 +98,8 @@ class BoundaryProblem {
   /// Adjoint of the map free-surface potential → body potential (zero body normal data):
   /// returns u with u·ψ_f = w·ψ_body for every ψ_f. One transposed back-substitution.
   [[nodiscard]] VectorX adjoint_body_functional(const VectorX& body_weights) const;
+  /// The same for several weight vectors (columns) at once (one pass over D_bf).
+  [[nodiscard]] MatrixX adjoint_body_functionals(const MatrixX& body_weights) const;
 
   /// Potential at a point off the boundary (in the fluid) from the boundary values (images included):
   /// 4πΨ(x) = −Σ_j Ψ_j D_j(x) + Σ_j (∂Ψ/∂n)_j S_j(x).
@@ -119,6 +126,8 @@ class BoundaryProblem {
   MatrixX body_fs_dipole_;  ///< D_{body, fs}  (N_b × N_f)
   Eigen::SparseMatrix<double> free_surface_collocation_;  ///< C_f (N_f × N_f)
   [[nodiscard]] VectorX solve_rhs(VectorX rhs, const VectorX& free_surface_potential) const;
+  /// D_bf(:, first … first + count − 1): the stored block or recomputed from the integrals.
+  [[nodiscard]] MatrixX free_surface_dipole_columns(Eigen::Index first, Eigen::Index count) const;
   double assembly_seconds_ = 0.0;
   double factorisation_seconds_ = 0.0;
 };

@@ -163,6 +163,42 @@ TEST(BoundaryProblem, SymmetricAndFullMeshesGiveTheSameAddedMass) {
   EXPECT_NEAR(af / aq, 1.0, 1e-10);  // identical discrete problems: round-off only
 }
 
+// Recomputing the body rows of the free-surface dipole block by blocks (store_free_surface_dipole =
+// false, the low-memory path) must give the same Dirichlet-to-Neumann matrix, adjoint weights and
+// solves as holding it: the same integrals summed in the same order, so to round-off (1e-12).
+TEST(BoundaryProblem, RecomputedFreeSurfaceDipoleBlockMatchesTheStoredOne) {
+  const auto body = hemisphere_panels(HemisphereMeshOptions{1.0, 16, 4, false, MeshPart::quarter});
+  const auto fs = polar_free_surface_panels(PolarFreeSurfaceOptions{1.0, 4.0, 16, 0.5, MeshPart::quarter});
+  BoundaryProblemOptions options;
+  options.body_normal_data = false;
+  options.basis = BasisKind::bspline;
+  options.body_grid =
+      GridTopology{4, 4, GridEdge::open, GridEdge::open, GridEdge::plane_y, GridEdge::plane_x};
+  options.free_surface_grid = GridTopology{static_cast<int>(fs.size()) / 4,
+                                           4,
+                                           GridEdge::open,
+                                           GridEdge::open,
+                                           GridEdge::plane_y,
+                                           GridEdge::plane_x};
+  options.dirichlet_to_neumann_block = 7;  // several blocks, the last one partial
+  const Symmetry symmetry{Parity::even, Parity::even, Parity::none};
+  const BoundaryProblem stored(body, fs, symmetry, options);
+  options.store_free_surface_dipole = false;
+  const BoundaryProblem recomputed(body, fs, symmetry, options);
+  const MatrixX a = stored.dirichlet_to_neumann_matrix();
+  const MatrixX b = recomputed.dirichlet_to_neumann_matrix();
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-12 * a.cwiseAbs().maxCoeff());
+  const VectorX w = VectorX::LinSpaced(stored.num_body(), 0.5, 1.5);
+  const VectorX ua = stored.adjoint_body_functional(w);
+  const VectorX ub = recomputed.adjoint_body_functional(w);
+  EXPECT_LT((ua - ub).cwiseAbs().maxCoeff(), 1e-12 * ua.cwiseAbs().maxCoeff());
+  const VectorX psi = VectorX::LinSpaced(stored.num_free_surface(), -1.0, 1.0);
+  const auto sa = stored.solve(VectorX(), psi);
+  const auto sb = recomputed.solve(VectorX(), psi);
+  EXPECT_LT((sa.body_potential - sb.body_potential).cwiseAbs().maxCoeff(),
+            1e-12 * sa.body_potential.cwiseAbs().maxCoeff());
+}
+
 TEST(BodyPanels, CrossingTheFreeSurfaceAndInvertedNormalsAreRejectedWithClearMessages) {
   HemisphereMeshOptions mesh{
       .radius = 1.0, .num_azimuth = 16, .num_polar = 4, .full_sphere = false, .part = MeshPart::quarter};

@@ -10,8 +10,11 @@
 
 namespace hydroflex::rankine {
 
-double dirichlet_to_neumann_spectral_radius(const BoundaryProblem& problem, int iterations) {
-  const Eigen::Index nf = problem.num_free_surface();
+namespace {
+
+/// Power iteration on ψ → ψ_z given as a function.
+template <typename Apply>
+double power_iteration(Eigen::Index nf, int iterations, Apply&& apply) {
   if (nf == 0) return 0.0;
   // A smooth-free start: alternating signs excite the saw-tooth mode, which carries λ_max.
   VectorX v(nf);
@@ -20,11 +23,23 @@ double dirichlet_to_neumann_spectral_radius(const BoundaryProblem& problem, int 
   double lambda = 0.0;
   for (int k = 0; k < iterations; ++k) {
     v.normalize();
-    const VectorX w = problem.solve(VectorX(), v).free_surface_normal;
+    const VectorX w = apply(v);
     lambda = v.dot(w);
     v = w;
   }
   return std::abs(lambda);
+}
+
+}  // namespace
+
+double dirichlet_to_neumann_spectral_radius(const BoundaryProblem& problem, int iterations) {
+  return power_iteration(problem.num_free_surface(), iterations,
+                         [&](const VectorX& v) { return problem.solve(VectorX(), v).free_surface_normal; });
+}
+
+double dirichlet_to_neumann_spectral_radius(const MatrixX& dirichlet_to_neumann, int iterations) {
+  return power_iteration(dirichlet_to_neumann.rows(), iterations,
+                         [&](const VectorX& v) { return VectorX(dirichlet_to_neumann * v); });
 }
 
 FreeSurfaceMarcher::FreeSurfaceMarcher(const BoundaryProblem& problem, FreeSurfaceMarcherOptions options)
@@ -45,8 +60,20 @@ FreeSurfaceMarcher::FreeSurfaceMarcher(const BoundaryProblem& problem, FreeSurfa
                      "beach damping of size " << options_.beach_damping.size() << " for " << nf << " panels");
     nu_ = options_.beach_damping;
   }
-  if (options_.explicit_operator) dirichlet_to_neumann_ = problem.dirichlet_to_neumann_matrix();
-  const double lambda = dirichlet_to_neumann_spectral_radius(problem);
+  double lambda = 0.0;
+  if (options_.explicit_operator) {
+    if (options_.dirichlet_to_neumann) {
+      HYDROFLEX_VERIFY(
+          options_.dirichlet_to_neumann->rows() == nf && options_.dirichlet_to_neumann->cols() == nf,
+          "shared Dirichlet-to-Neumann matrix of " << options_.dirichlet_to_neumann->rows() << " rows");
+      operator_ = options_.dirichlet_to_neumann;
+    } else {
+      operator_ = std::make_shared<const MatrixX>(problem.dirichlet_to_neumann_matrix());
+    }
+    lambda = dirichlet_to_neumann_spectral_radius(*operator_);
+  } else {
+    lambda = dirichlet_to_neumann_spectral_radius(problem);
+  }
   stable_time_step_ = lambda > 0.0 ? 2.0 / std::sqrt(options_.gravity * lambda) : 1e300;
   if (!(options_.time_step > 0.0)) {
     throw core::InputError("", 0, "time_step",
@@ -80,7 +107,7 @@ FreeSurfaceState FreeSurfaceMarcher::compute(const VectorX& normal_velocity_sour
   const double dt = options_.time_step;
   const double g = options_.gravity;
   VectorX psi_z = options_.explicit_operator
-                      ? VectorX(dirichlet_to_neumann_ * state_.potential)
+                      ? VectorX(*operator_ * state_.potential)
                       : problem_->solve(VectorX(), state_.potential).free_surface_normal;
   if (normal_velocity_source.size() > 0) {
     HYDROFLEX_VERIFY(normal_velocity_source.size() == psi_z.size(),

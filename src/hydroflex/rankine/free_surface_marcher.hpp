@@ -17,6 +17,7 @@
 /// eigenvalue of the discrete Dirichlet-to-Neumann map ψ → ψ_z, estimated by power iteration.
 #pragma once
 
+#include <memory>
 #include <optional>
 
 #include "hydroflex/rankine/boundary_problem.hpp"
@@ -51,6 +52,9 @@ struct FreeSurfaceMarcherOptions {
   /// Structured patches of a free surface made of several blocks (grids around ships), filtered
   /// like filter_grid, every filter_interval steps.
   std::vector<FilterPatch> filter_patches;
+  /// The Dirichlet-to-Neumann matrix of the problem formed once by the caller and shared by several
+  /// marchers (explicit_operator; null: the marcher forms its own).
+  std::shared_ptr<const MatrixX> dirichlet_to_neumann;
 };
 
 /// ζ at t_n and ψ at t_{n+½} on the free-surface panels.
@@ -91,11 +95,14 @@ class FreeSurfaceMarcher {
   VectorX nu_;
   FreeSurfaceState state_;
   double stable_time_step_ = 0.0;
-  MatrixX dirichlet_to_neumann_;  ///< empty unless options.explicit_operator
+  std::shared_ptr<const MatrixX> operator_;  ///< the Dirichlet-to-Neumann matrix (explicit_operator)
 };
 
 /// Largest eigenvalue of the Dirichlet-to-Neumann map of the free-surface panels (1/m), by power
 /// iteration (the map is similar to a symmetric positive operator; 60 iterations give ~1e-3).
+/// The same from the explicit matrix (N_f² per iteration instead of a back-substitution).
+[[nodiscard]] double dirichlet_to_neumann_spectral_radius(const MatrixX& dirichlet_to_neumann,
+                                                          int iterations = 60);
 [[nodiscard]] double dirichlet_to_neumann_spectral_radius(const BoundaryProblem& problem,
                                                           int iterations = 60);
 

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -105,6 +106,9 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
     //    free-surface data).
     BoundaryProblemOptions memory_options = options.boundary;
     memory_options.body_normal_data = false;
+    // The explicit-operator path: D_bf is needed only to form the Dirichlet-to-Neumann matrix and
+    // the adjoint weights, so it is recomputed by blocks instead of held (peak memory LU + N_f²).
+    memory_options.store_free_surface_dipole = false;
     const BoundaryProblem memory(body_quarter, free_surface_quarter, memory_symmetry, memory_options);
     result.assembly_seconds += memory.assembly_seconds();
     result.factorisation_seconds += memory.factorisation_seconds();
@@ -139,14 +143,20 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
     result.factorisation_seconds += local.factorisation_seconds();
 
     // 3. Adjoint weights: K_jk(t) = −gρ·copies·(u_j · ζ(t)).
+    MatrixX weights(memory.num_body(), static_cast<Eigen::Index>(members.size()));
+    for (std::size_t b = 0; b < members.size(); ++b)
+      weights.col(static_cast<Eigen::Index>(b)) = memory.body_basis().integration_weights(normals[b]);
+    const MatrixX adjoint_matrix = memory.adjoint_body_functionals(weights);
     std::vector<VectorX> adjoint;
-    for (std::size_t b = 0; b < members.size(); ++b) {
-      adjoint.push_back(memory.adjoint_body_functional(memory.body_basis().integration_weights(normals[b])));
-    }
+    for (std::size_t b = 0; b < members.size(); ++b)
+      adjoint.emplace_back(adjoint_matrix.col(static_cast<Eigen::Index>(b)));
     FreeSurfaceMarcherOptions marcher_options{options.time_step, options.gravity,
                                               options.beach,     options.allow_unstable_time_step,
                                               std::nullopt,      options.filter_interval};
     marcher_options.beach_damping = options.beach_damping;
+    // One Dirichlet-to-Neumann matrix for every dof of the group.
+    marcher_options.dirichlet_to_neumann =
+        std::make_shared<const MatrixX>(memory.dirichlet_to_neumann_matrix());
     marcher_options.filter_patches = options.filter_patches;
     if (options.filter_rings > 0) {
       // Quarter grid: sector 0 borders the plane y = 0, the last sector the plane x = 0; half grid:

@@ -184,35 +184,46 @@ double median_step_seconds(FreeSurfaceMarcher& marcher, int steps) {
 ///    against the best of 5 reads of an array as large as the LU factors (the bandwidth bound).
 void BM_Targets8000(benchmark::State& state) {
   // Body: 100 azimuth × 50 polar = 5 000 panels; free surface: 30 rings × 100 sectors = 3 000.
+  // Argument: 0 constant panels, 1 bi-quadratic B-splines (periodic in azimuth).
   Mesh m;
   m.body = hemisphere_panels(HemisphereMeshOptions{1.0, 100, 50, false, MeshPart::full});
   const double growth = 1.0 + 2.0 * core::kPi / 100.0;
   m.free_surface = polar_free_surface_panels(
       PolarFreeSurfaceOptions{1.0, std::pow(growth, 30.0), 100, 1.0, MeshPart::full});
+  BoundaryProblemOptions options;
+  options.body_normal_data = false;
+  if (state.range(0) != 0) {
+    options.basis = BasisKind::bspline;
+    options.body_grid =
+        GridTopology{50, 100, GridEdge::open, GridEdge::open, GridEdge::periodic, GridEdge::periodic};
+    options.free_surface_grid =
+        GridTopology{30, 100, GridEdge::open, GridEdge::open, GridEdge::periodic, GridEdge::periodic};
+  }
   for (auto _ : state) {
-    BoundaryProblemOptions options;
-    options.body_normal_data = false;
-    const bool peak_reset = reset_peak_memory();
-    const Resident before = resident_memory();
-    const BoundaryProblem problem(m.body, m.free_surface, Symmetry{}, options);
-    const Resident after_problem = resident_memory();
-    const double lu_bytes = problem.lu_storage_bytes();
-    const auto n = problem.num_body() + problem.num_free_surface();
-    state.counters["N"] = static_cast<double>(n);
-    state.counters["N_f"] = static_cast<double>(problem.num_free_surface());
-    state.counters["assembly_s"] = problem.assembly_seconds();
-    state.counters["lu_s"] = problem.factorisation_seconds();
-    state.counters["lu_MB"] = lu_bytes / 1e6;
-    state.counters["peak_reset_ok"] = peak_reset ? 1.0 : 0.0;
-    state.counters["peak_over_lu_problem"] = (after_problem.peak - before.current) / lu_bytes;
-    state.counters["held_over_lu_problem"] = (after_problem.current - before.current) / lu_bytes;
-
+    double lu_bytes = 0.0;
+    Eigen::Index n = 0;
+    double explicit_step = 0.0;
+    VectorX zeta = VectorX::Ones(static_cast<Eigen::Index>(m.free_surface.size()));
     FreeSurfaceMarcherOptions marcher_options;
     marcher_options.time_step = 0.01;
-    VectorX zeta = VectorX::Ones(problem.num_free_surface());
-    double explicit_step = 0.0;
     {
-      reset_peak_memory();
+      // 1. The explicit-operator path (what compute_radiation runs): D_bf recomputed by blocks,
+      //    one Dirichlet-to-Neumann matrix; held memory LU + N_f².
+      BoundaryProblemOptions explicit_options = options;
+      explicit_options.store_free_surface_dipole = false;
+      const bool peak_reset = reset_peak_memory();
+      const Resident before = resident_memory();
+      const BoundaryProblem problem(m.body, m.free_surface, Symmetry{}, explicit_options);
+      const Resident after_problem = resident_memory();
+      lu_bytes = problem.lu_storage_bytes();
+      n = problem.num_body() + problem.num_free_surface();
+      state.counters["N"] = static_cast<double>(n);
+      state.counters["N_f"] = static_cast<double>(problem.num_free_surface());
+      state.counters["assembly_s"] = problem.assembly_seconds();
+      state.counters["lu_s"] = problem.factorisation_seconds();
+      state.counters["lu_MB"] = lu_bytes / 1e6;
+      state.counters["peak_reset_ok"] = peak_reset ? 1.0 : 0.0;
+      state.counters["peak_over_lu_problem"] = (after_problem.peak - before.current) / lu_bytes;
       auto t0 = std::chrono::steady_clock::now();
       marcher_options.explicit_operator = true;
       FreeSurfaceMarcher marcher(problem, marcher_options);
@@ -225,6 +236,12 @@ void BM_Targets8000(benchmark::State& state) {
     }
     double lu_step = 0.0;
     {
+      // 2. The back-substitution path: D_bf held (every step needs it); held memory LU + N_b N_f.
+      reset_peak_memory();
+      const Resident before = resident_memory();
+      const BoundaryProblem problem(m.body, m.free_surface, Symmetry{}, options);
+      const Resident after_problem = resident_memory();
+      state.counters["peak_over_lu_lu_path"] = (after_problem.peak - before.current) / lu_bytes;
       marcher_options.explicit_operator = false;
       FreeSurfaceMarcher marcher(problem, marcher_options);
       marcher.initialize(zeta, VectorX::Zero(zeta.size()));
@@ -244,7 +261,7 @@ void BM_Targets8000(benchmark::State& state) {
     state.counters["lu_over_stream"] = lu_step / stream;
   }
 }
-BENCHMARK(BM_Targets8000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_Targets8000)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 }  // namespace hydroflex::rankine

@@ -623,4 +623,14 @@ Vec3 SurfaceBasis::point_on_panel(std::size_t panel, double u, double v) const {
   return (1.0 - s) * (1.0 - t) * v0 + (1.0 - s) * t * v1 + s * t * v2 + s * (1.0 - t) * v3;
 }
 
+std::pair<Eigen::Index, Eigen::Index> SurfaceBasis::coefficient_range(std::size_t panel) const {
+  Eigen::Index lo = num_coefficients_;
+  Eigen::Index hi = -1;
+  for (const auto& pc : panel_coefficients_[panel]) {
+    lo = std::min(lo, pc.coefficient);
+    hi = std::max(hi, pc.coefficient);
+  }
+  return {lo, hi};
+}
+
 }  // namespace hydroflex::rankine

@@ -21,6 +21,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "hydroflex/core/constants.hpp"
@@ -88,6 +89,9 @@ class SurfaceBasis {
   /// included, as panel_influence() does for constant panels). Appends to `out` (cleared first).
   void panel_influences(std::size_t panel, const Vec3& point, const std::vector<Symmetry::Image>& images,
                         const PanelIntegralOptions& options, std::vector<CoefficientInfluence>& out) const;
+
+  /// Smallest and largest coefficient index carried by a panel (cheap; for block-wise assembly).
+  [[nodiscard]] std::pair<Eigen::Index, Eigen::Index> coefficient_range(std::size_t panel) const;
 
   /// Collocation matrix C: field values at the panel centroids = C · coefficients (identity for
   /// constant panels; 9-point stencil, 9/16 · 3/32 · 1/64 weights, for B-splines).
