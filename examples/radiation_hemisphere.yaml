@@ -2,8 +2,8 @@
 # surge and heave by the time-domain Rankine panel method (forced impulsive motion per dof).
 # Sample run:   hydroflex run examples/radiation_hemisphere.yaml -o out/radiation
 # Every other key has a documented default (docs/user/radiation.md) that meets the Hulme (1982)
-# comparison of docs/validation.md; the run takes about 15 s on 2 cores.
+# comparison of docs/validation.md (bi-quadratic B-splines); the run takes about 12 s on 2 cores.
 case: radiation
-body: {shape: hemisphere, radius: 1.0}            # built-in body (hull files: not yet)
+body: {shape: hemisphere, radius: 1.0}            # built-in body (hulls: examples/radiation_dtc.yaml)
 dofs: [surge, heave]
 water: {density: 1025.0}                          # deep water
