@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "hydroflex/cases/rankine_case_input.hpp"
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/io/results_writer.hpp"
@@ -106,6 +107,15 @@ void write_radiation_results(io::ResultsWriter& writer, const rankine::Radiation
     writer.set(id_k, values);
     writer.end_step();
   }
+}
+
+void throw_on_case_keys(const core::InputError& error, const std::string& case_file) {
+  std::vector<core::InputProblem> problems = error.problems();
+  for (auto& p : problems) {
+    if (p.file.empty()) p.file = case_file;
+    if (p.key_path == "time_step" || p.key_path == "duration") p.key_path = "time." + p.key_path;
+  }
+  throw core::InputError(std::move(problems));
 }
 
 namespace {
@@ -232,12 +242,7 @@ class RadiationRun final : public PreparedRun {
     try {
       return rankine::compute_radiation(setup.body, setup.free_surface, options);
     } catch (const core::InputError& e) {
-      std::vector<core::InputProblem> problems = e.problems();
-      for (auto& p : problems) {
-        if (p.file.empty()) p.file = input_.case_file;
-        if (p.key_path == "time_step" || p.key_path == "duration") p.key_path = "time." + p.key_path;
-      }
-      throw core::InputError(std::move(problems));
+      throw_on_case_keys(e, input_.case_file);
     }
   }
 
@@ -317,63 +322,20 @@ class RadiationRun final : public PreparedRun {
 }  // namespace
 
 std::unique_ptr<PreparedRun> prepare_radiation(io::CaseDocument& doc, io::CaseNode root) {
+  if (root.has("hull")) return prepare_hull_radiation(doc, root);
   RadiationInput in;
   in.case_file = doc.display_name();
   in.case_text = doc.resolved_text();
-  const rankine::HemisphereRadiationSettings defaults;
-  auto& s = in.settings;
-  if (root.has("hull")) return prepare_hull_radiation(doc, root);
-  auto body = root.required_section("body");
-  (void)body.required_choice("shape", {"hemisphere"});
-  s.radius = body.required_number("radius", io::NumberRange::positive(), "m");
-  body.finish();
-  for (const auto& name : root.text_list("dofs")) {
-    try {
-      in.dofs.push_back(rankine::dof_from_name(name));
-    } catch (const core::InputError& e) {
-      root.problem("dofs", e.problems().front().message);
-    }
-  }
-  if (in.dofs.empty() && !root.has("dofs")) in.dofs = {rankine::RigidDof::surge, rankine::RigidDof::heave};
-  if (in.dofs.empty() && root.has("dofs"))
-    root.problem("dofs", "expected at least one of surge, sway, heave, roll, pitch, yaw");
-  auto water = root.section("water");
-  in.density = water.number("density", core::kSeawaterDensity, io::NumberRange::positive(), "kg/m3");
-  in.gravity = water.number("gravity", core::kGravity, io::NumberRange::positive(), "m/s2");
-  if (water.has("depth")) water.problem("depth", "radiation is deep water only (omit `depth`)");
-  water.finish();
-  auto panels = root.section("panels");
-  s.num_azimuth = static_cast<int>(panels.integer("azimuth", defaults.num_azimuth, 8, 1024));
-  if (s.num_azimuth % 4 != 0)
-    panels.problem("azimuth", fmt::format("expected a multiple of 4, found {}", s.num_azimuth));
-  s.num_polar = static_cast<int>(panels.integer("polar", defaults.num_polar, 2, 256));
-  s.basis = panels.choice("basis", {"bspline", "constant"}, "bspline") == "constant"
-                ? rankine::BasisKind::constant
-                : rankine::BasisKind::bspline;
-  panels.finish();
-  auto fs = root.section("free_surface");
-  const double outer =
-      fs.number("outer_radius", defaults.free_surface_radius * (std::isfinite(s.radius) ? s.radius : 1.0),
-                io::NumberRange::positive(), "m");
-  if (std::isfinite(s.radius) && s.radius > 0.0) {
-    s.free_surface_radius = outer / s.radius;
-    if (!(outer > 2.0 * s.radius)) {
-      fs.problem("outer_radius",
-                 fmt::format("expected more than 2 body radii ({} m), found {} m", 2.0 * s.radius, outer));
-    }
-  }
-  s.radial_size_ratio =
-      fs.number("radial_size_ratio", defaults.radial_size_ratio, io::NumberRange::open(0.0, 4.0));
-  s.beach_start = fs.number("beach_start", defaults.beach_start, io::NumberRange::open(0.0, 1.0));
-  if (fs.has("beach_strength"))
-    in.beach_strength = fs.number("beach_strength", 0.0, io::NumberRange::non_negative(), "1/s");
-  s.filter_interval = static_cast<int>(fs.integer("filter_interval", defaults.filter_interval, 0, 100000));
-  fs.finish();
-  auto time = root.section("time");
-  if (time.has("time_step")) in.time_step = time.number("time_step", 0.0, io::NumberRange::positive(), "s");
-  if (time.has("duration")) in.duration = time.number("duration", 0.0, io::NumberRange::positive(), "s");
-  in.allow_unstable_time_step = time.boolean("allow_unstable_time_step", false);
-  time.finish();
+  // body, water, panels, free_surface, time: the keys shared with diffraction and motions.
+  const RankineCaseInput common = read_rankine_case_input(root, "radiation");
+  in.settings = common.settings;
+  in.density = common.density;
+  in.gravity = common.gravity;
+  in.time_step = common.time_step;
+  in.duration = common.duration;
+  in.beach_strength = common.beach_strength;
+  in.allow_unstable_time_step = common.allow_unstable_time_step;
+  in.dofs = read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave});
   in.frequencies = root.number_list("frequencies", io::NumberRange::positive());
   auto output = root.section("output");
   in.snapshot_interval = output.number("snapshot_interval", 0.0, io::NumberRange::non_negative(), "s");

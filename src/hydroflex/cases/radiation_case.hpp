@@ -11,6 +11,7 @@
 #include <string>
 
 #include "hydroflex/cases/case_kind.hpp"
+#include "hydroflex/core/error.hpp"
 #include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/rankine/hemisphere_radiation.hpp"
 #include "hydroflex/rankine/radiation_solver.hpp"
@@ -41,6 +42,9 @@ struct DimensionlessFrequency {
 /// The radiation variables of results.nc (above), the dimensionless frequency ω² length / g.
 void write_radiation_results(io::ResultsWriter& writer, const rankine::RadiationResult& result,
                              const DimensionlessFrequency& frequency_name, double length, double gravity);
+
+/// Rethrows an input error of the solver with the case file and the `time.` section on its keys.
+[[noreturn]] void throw_on_case_keys(const core::InputError& error, const std::string& case_file);
 
 /// The kind's prepare function (case_kinds.cpp table); a case with `hull:` goes to
 /// prepare_hull_radiation (radiation_hull.hpp).

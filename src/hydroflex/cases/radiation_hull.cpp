@@ -12,6 +12,7 @@
 
 #include "hydroflex/cases/hull_block.hpp"
 #include "hydroflex/cases/radiation_case.hpp"
+#include "hydroflex/cases/rankine_case_input.hpp"
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/io/results_writer.hpp"
@@ -206,12 +207,7 @@ class HullRadiationRun final : public PreparedRun {
     try {
       result = rankine::compute_radiation(setup.body, setup.free_surface, options);
     } catch (const core::InputError& e) {
-      std::vector<core::InputProblem> problems = e.problems();
-      for (auto& p : problems) {
-        if (p.file.empty()) p.file = input_.case_file;
-        if (p.key_path == "time_step" || p.key_path == "duration") p.key_path = "time." + p.key_path;
-      }
-      throw core::InputError(std::move(problems));
+      throw_on_case_keys(e, input_.case_file);
     }
     io::ResultsWriter writer(context.output_directory, {"radiation", input_.case_file, input_.case_text,
                                                         "radiation: added mass and damping of a hull"});
@@ -263,17 +259,8 @@ std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::C
   in.hull = read_hull_block(root.required_section("hull"));
   in.condition = read_condition_block(root.required_section("condition"), doc.display_name());
   in.water = read_water_block(root.section("water"));
-  for (const auto& name : root.text_list("dofs")) {
-    try {
-      in.dofs.push_back(rankine::dof_from_name(name));
-    } catch (const core::InputError& e) {
-      root.problem("dofs", e.problems().front().message);
-    }
-  }
-  if (!root.has("dofs"))
-    in.dofs = {rankine::RigidDof::surge, rankine::RigidDof::heave, rankine::RigidDof::pitch};
-  if (in.dofs.empty() && root.has("dofs"))
-    root.problem("dofs", "expected at least one of surge, sway, heave, roll, pitch, yaw");
+  in.dofs =
+      read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave, rankine::RigidDof::pitch});
   const HullRadiationSettings defaults;
   auto& s = in.settings;
   auto panels = root.section("panels");
