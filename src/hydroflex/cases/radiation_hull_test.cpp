@@ -12,6 +12,8 @@
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/number_table.hpp"
+#include "hydroflex/geometry/hydrostatics.hpp"
+#include "hydroflex/rankine/motion_solver.hpp"
 #include "hydroflex/rankine/rigid_modes.hpp"
 
 namespace hydroflex::cases {
@@ -115,6 +117,27 @@ TEST(HullRadiation, FloatingSphereThroughTheShipPathMatchesHulme) {
     EXPECT_NEAR(mu11 / h_mu11, 1.0, 0.06) << "ka " << ka[w];
     EXPECT_NEAR(lambda11 / h_lambda11, 1.0, 0.06) << "ka " << ka[w];
   }
+}
+
+// The motions kind's closed-form restoring of the hemisphere (rankine::hemisphere_restoring) is the
+// geometry module's hydrostatics of the same body: C33 = ρgA_wp, C55 = ρg(I_wp + ∇z_B) − mgz_G.
+// On a 48 × 64 faceted sphere the waterplane and volume integrals carry the faceting error
+// O((π/64)²) ≈ 0.24 %: bound 0.5 % (measured C33 −0.16 %, C55 −0.07 %).
+TEST(HullRadiation, HemisphereRestoringMatchesTheGeometryModulesHydrostatics) {
+  const double density = 1025.0, mass = density * 2.0 / 3.0 * kPi, zg = -0.1;
+  geometry::HydrostaticsInput input;
+  input.density = density;
+  input.mass = mass;
+  input.vcg = zg;
+  input.reference_x = 0.0;
+  const auto h = geometry::compute_hydrostatics(sphere_hull(48, 64), input);
+  const auto c = rankine::hemisphere_restoring(1.0, density, kGravity, mass, zg);
+  std::printf("hemisphere restoring: C33 %.6g (geometry %.6g), C55 %.6g (geometry %.6g)\n", c(2, 2), h.c33,
+              c(4, 4), h.c55);
+  EXPECT_NEAR(h.c33 / c(2, 2), 1.0, 0.005);
+  EXPECT_NEAR(h.c55 / c(4, 4), 1.0, 0.005);
+  ASSERT_TRUE(h.c44.has_value());
+  EXPECT_NEAR(*h.c44 / c(3, 3), 1.0, 0.005);
 }
 
 TEST(HullRadiation, HullAboveTheWaterIsAnInputError) {
