@@ -10,13 +10,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/number_table.hpp"
 #include "hydroflex/rankine/hemisphere_radiation.hpp"
 
 namespace hydroflex::rankine {
@@ -29,25 +28,13 @@ constexpr double kDensity = 1025.0;
 const double kVolume = 2.0 / 3.0 * kPi;                 // a = 1 m
 const double kHeaveStatic = kDensity * kGravity * kPi;  // ρgπa²
 
-/// ka → {μ, λ} of a Hulme table (comment lines and the header skipped; rows with a missing λ skipped).
+/// ka → {μ, λ} of a Hulme table (core::read_number_table; rows without λ and the ka = inf row skipped).
 std::map<double, std::pair<double, double>> read_hulme(const std::string& name) {
-  std::ifstream file(std::string(HYDROFLEX_SHARED_DIR) + "/validation/" + name);
-  EXPECT_TRUE(file.good()) << name;
+  const auto table = core::read_number_table(std::string(HYDROFLEX_SHARED_DIR) + "/validation/" + name);
   std::map<double, std::pair<double, double>> rows;
-  std::string line;
-  bool header = true;
-  while (std::getline(file, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::vector<std::string> cells;
-    std::stringstream stream(line);
-    std::string cell;
-    while (std::getline(stream, cell, ',')) cells.push_back(cell);
-    if (cells.size() < 3 || cells[0] == "inf" || cells[2].empty()) continue;
-    rows[std::stod(cells[0])] = {std::stod(cells[1]), std::stod(cells[2])};
+  for (const auto& row : table.rows) {
+    if (row.size() < 3 || !std::isfinite(row[0]) || !std::isfinite(row[2])) continue;
+    rows[row[0]] = {row[1], row[2]};
   }
   return rows;
 }

@@ -22,7 +22,10 @@ void filter_open_line(std::vector<double>& line) {
     const int reach = std::min(i, n - 1 - i);
     double value = 0.0;
     if (reach >= 3) {
-      for (int k = -3; k <= 3; ++k) value += kSeven[static_cast<std::size_t>(k + 3)] * at(i + k);
+      for (int k = -3; k <= 3; ++k) {
+        const int tap = k + 3;
+        value += kSeven[static_cast<std::size_t>(tap)] * at(i + k);
+      }
     } else if (reach == 2) {
       value = (-at(i - 2) + 4 * at(i - 1) + 10 * at(i) + 4 * at(i + 1) - at(i + 2)) / 16.0;
     } else {
@@ -53,7 +56,10 @@ void filter_mirrored_line(std::vector<double>& line, double first_sign, double l
   };
   for (int i = 0; i < n; ++i) {
     double value = 0.0;
-    for (int k = -3; k <= 3; ++k) value += kSeven[static_cast<std::size_t>(k + 3)] * at(i + k);
+    for (int k = -3; k <= 3; ++k) {
+      const int tap = k + 3;
+      value += kSeven[static_cast<std::size_t>(tap)] * at(i + k);
+    }
     line[static_cast<std::size_t>(i)] = value;
   }
 }

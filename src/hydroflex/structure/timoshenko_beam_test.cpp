@@ -5,12 +5,11 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/number_table.hpp"
 #include "hydroflex/structure/benchmark_beams.hpp"
 #include "hydroflex/structure/dry_modes.hpp"
 
@@ -34,25 +33,9 @@ SectionProperties vertical_only(double mass, double ei) {
   return p;
 }
 
+/// Rows of a reference table (core/number_table.hpp).
 std::vector<std::vector<double>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << path;
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::vector<double> row;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
+  return core::read_number_table(path).rows;
 }
 
 /// Static response of a clamped–free beam to loads at the free tip: {dof, value} pairs.
