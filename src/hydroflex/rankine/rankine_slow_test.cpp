@@ -31,7 +31,9 @@ TEST(FreeSurfaceMarcherSlow, CauchyPoissonRefinementToEighthOfSigma) {
 TEST(HemisphereRadiationSlow, TimeStepRefinementShowsSecondOrder) {
   std::vector<std::vector<double>> values;  // per Δt: μ33(1), λ33(1), μ33(3), λ33(3)
   const double volume = 2.0 / 3.0 * core::kPi;
-  for (const double dt : {0.25, 0.125, 0.0625}) {
+  // Δt = 0.125 (the default), 0.0625, 0.03125 √(a/g): the default mesh's limit is 0.226 √(a/g)
+  // (B-splines, radial ratio 0.35), so 0.25 would be beyond it.
+  for (const double dt : {0.125, 0.0625, 0.03125}) {
     HemisphereRadiationSettings settings;
     settings.time_step = dt;
     // Same filter period in time (20 steps at the default Δt).
