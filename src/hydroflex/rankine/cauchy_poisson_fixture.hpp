@@ -97,7 +97,8 @@ inline CauchyPoissonRun run_cauchy_poisson(double h, double dt, BasisKind basis 
   for (const double r : {0.35, 1.4, 2.5}) {
     const double x = r / std::sqrt(2.0);
     const int i = static_cast<int>(std::floor(x / h));
-    const auto panel = static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i);
+    const auto panel =
+        static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(i);
     if (basis == BasisKind::constant) {
       const Vec3& c = panels[panel].centroid;
       probes.push_back({panel, 0.0, 0.0, std::hypot(c.x(), c.y())});

@@ -11,16 +11,16 @@
 namespace hydroflex::rankine {
 
 struct HemisphereRadiationSettings {
-  double radius = 1.0;                    ///< a, m
-  int num_azimuth = 64;                   ///< body and free-surface panels around the full circle
-  int num_polar = 40;                     ///< body panels from the keel to the waterline
-  double free_surface_radius = 200.0;     ///< × a: outer radius of the free surface
-  double radial_size_ratio = 0.35;        ///< free-surface radial panel size / azimuthal size
-  double beach_start = 0.4;               ///< × free-surface radius: where the beach begins
-  double beach_strength = 0.48;           ///< ν_max × √(a/g)
-  double time_step = 0.125;               ///< × √(a/g)  (0.04 s for a = 1 m)
-  double duration = 125.0;                ///< × √(a/g)  (40 s for a = 1 m)
-  int filter_interval = 20;               ///< steps between two low-pass filters (0: none)
+  double radius = 1.0;                   ///< a, m
+  int num_azimuth = 64;                  ///< body and free-surface panels around the full circle
+  int num_polar = 40;                    ///< body panels from the keel to the waterline
+  double free_surface_radius = 200.0;    ///< × a: outer radius of the free surface
+  double radial_size_ratio = 0.35;       ///< free-surface radial panel size / azimuthal size
+  double beach_start = 0.4;              ///< × free-surface radius: where the beach begins
+  double beach_strength = 0.48;          ///< ν_max × √(a/g)
+  double time_step = 0.125;              ///< × √(a/g)  (0.04 s for a = 1 m)
+  double duration = 125.0;               ///< × √(a/g)  (40 s for a = 1 m)
+  int filter_interval = 20;              ///< steps between two low-pass filters (0: none)
   BasisKind basis = BasisKind::bspline;  ///< bi-quadratic B-splines (the seed's basis) or constant panels
 
   void validate() const;
