@@ -3,13 +3,14 @@
 hydroflex_add_sources(panel.cpp panel_integrals.cpp symmetry.cpp hemisphere_mesh.cpp dense_lu.cpp
                       boundary_problem.cpp surface_basis.cpp rigid_modes.cpp free_surface_filter.cpp
                       free_surface_marcher.cpp radiation_solver.cpp hemisphere_radiation.cpp)
-hydroflex_add_sources(diffraction_solver.cpp motion_solver.cpp)
+hydroflex_add_sources(diffraction_solver.cpp motion_solver.cpp basis_flow.cpp)
 hydroflex_add_test(panel_integrals_test LABELS unit rankine)
 hydroflex_add_test(boundary_problem_test LABELS unit rankine)
 hydroflex_add_test(dense_lu_test LABELS unit rankine)
 hydroflex_add_test(body_checks_test LABELS unit rankine)
 hydroflex_add_test(surface_basis_test LABELS unit rankine)
 hydroflex_add_test(free_surface_marcher_test LABELS unit rankine)
+hydroflex_add_test(basis_flow_test LABELS unit rankine)
 hydroflex_add_test(radiation_solver_test LABELS validation rankine)
 hydroflex_add_test(diffraction_solver_test LABELS validation rankine)
 hydroflex_add_test(motion_solver_test LABELS validation rankine)
