@@ -57,63 +57,15 @@ class DiffractionRun final : public PreparedRun {
 
     io::ResultsWriter writer(context.output_directory, {"diffraction", input_.case_file, input_.case_text,
                                                         "diffraction: exciting forces in regular waves"});
-    const auto nw = static_cast<std::size_t>(result.frequencies.size());
+    write_diffraction_results(
+        writer, result,
+        {{"ka", "deep-water wavenumber times body radius",
+          ka_of(std::vector<double>(result.frequencies.data(),
+                                    result.frequencies.data() + result.frequencies.size()),
+                radius, input_.rankine.gravity)}});
     const auto nd = result.dofs.size();
-    writer.add_dimension("omega", nw);
-    writer.add_dimension("dof", nd);
-    std::vector<std::string> names;
-    for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
-    writer.add_labels("dof", names);
-    const std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
-    writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"}, omega);
-    writer.add_variable({"ka", {"omega"}, "1", "deep-water wavenumber times body radius"},
-                        ka_of(omega, radius, input_.rankine.gravity));
-    const auto table = [&](const std::vector<std::vector<std::complex<double>>>& x, auto part) {
-      std::vector<double> values;
-      for (const auto& row : x) {
-        for (const auto& v : row) values.push_back(part(v));
-      }
-      return values;
-    };
-    const char* per_amplitude = "N m-1";
-    writer.add_variable({"exciting_force_magnitude",
-                         {"omega", "dof"},
-                         per_amplitude,
-                         "|X_j| per m of wave amplitude (N/m; N m/m for rotations)"},
-                        table(result.exciting_force, [](std::complex<double> v) { return std::abs(v); }));
-    writer.add_variable(
-        {"exciting_force_phase",
-         {"omega", "dof"},
-         "rad",
-         "arg X_j: F_j(t) = Re[A X_j exp(i omega t)] with the incident crest at the origin at t = 0 "
-         "(zeta_I(0,0,t) = A cos omega t); positive: the force leads the crest"},
-        table(result.exciting_force, [](std::complex<double> v) { return std::arg(v); }));
-    writer.add_variable(
-        {"exciting_force_re", {"omega", "dof"}, per_amplitude, "Re X_j per m of wave amplitude"},
-        table(result.exciting_force, [](std::complex<double> v) { return v.real(); }));
-    writer.add_variable(
-        {"exciting_force_im", {"omega", "dof"}, per_amplitude, "Im X_j per m of wave amplitude"},
-        table(result.exciting_force, [](std::complex<double> v) { return v.imag(); }));
-    writer.add_variable(
-        {"froude_krylov_magnitude",
-         {"omega", "dof"},
-         per_amplitude,
-         "|Froude-Krylov part of X_j| per m of wave amplitude"},
-        table(result.froude_krylov_force, [](std::complex<double> v) { return std::abs(v); }));
-    std::vector<io::ResultsWriter::VariableId> ids;
-    for (const auto& name : names) {
-      ids.push_back(writer.add_time_series(
-          {fmt::format("force_{}", name),
-           {"time"},
-           "N",
-           fmt::format("exciting force on {} at the last frequency, wave amplitude A (N; N m for rotations)",
-                       name)}));
-    }
-    for (Eigen::Index n = 0; n < result.times.size(); ++n) {
-      writer.begin_step(result.times[n]);
-      for (std::size_t d = 0; d < nd; ++d) writer.set(ids[d], result.force_series[d][n]);
-      writer.end_step();
-    }
+    const std::vector<double> omega(result.frequencies.data(),
+                                    result.frequencies.data() + result.frequencies.size());
     core::RunSummary summary;
     summary.case_kind = "diffraction";
     summary.steps = static_cast<std::size_t>(result.steps);
@@ -142,7 +94,67 @@ class DiffractionRun final : public PreparedRun {
 
 }  // namespace
 
+void write_diffraction_results(io::ResultsWriter& writer, const rankine::DiffractionResult& result,
+                               const std::vector<FrequencyAxis>& axes) {
+  const auto nw = static_cast<std::size_t>(result.frequencies.size());
+  const auto nd = result.dofs.size();
+  writer.add_dimension("omega", nw);
+  writer.add_dimension("dof", nd);
+  std::vector<std::string> names;
+  for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
+  writer.add_labels("dof", names);
+  const std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
+  writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"}, omega);
+  for (const auto& axis : axes) writer.add_variable({axis.name, {"omega"}, "1", axis.long_name}, axis.values);
+  const auto table = [&](const std::vector<std::vector<std::complex<double>>>& x, auto part) {
+    std::vector<double> values;
+    for (const auto& row : x) {
+      for (const auto& v : row) values.push_back(part(v));
+    }
+    return values;
+  };
+  const char* per_amplitude = "N m-1";
+  writer.add_variable({"exciting_force_magnitude",
+                       {"omega", "dof"},
+                       per_amplitude,
+                       "|X_j| per m of wave amplitude (N/m; N m/m for rotations)"},
+                      table(result.exciting_force, [](std::complex<double> v) { return std::abs(v); }));
+  writer.add_variable(
+      {"exciting_force_phase",
+       {"omega", "dof"},
+       "rad",
+       "arg X_j: F_j(t) = Re[A X_j exp(i omega t)] with the incident crest at the origin at t = 0 "
+       "(zeta_I(0,0,t) = A cos omega t); positive: the force leads the crest"},
+      table(result.exciting_force, [](std::complex<double> v) { return std::arg(v); }));
+  writer.add_variable(
+      {"exciting_force_re", {"omega", "dof"}, per_amplitude, "Re X_j per m of wave amplitude"},
+      table(result.exciting_force, [](std::complex<double> v) { return v.real(); }));
+  writer.add_variable(
+      {"exciting_force_im", {"omega", "dof"}, per_amplitude, "Im X_j per m of wave amplitude"},
+      table(result.exciting_force, [](std::complex<double> v) { return v.imag(); }));
+  writer.add_variable({"froude_krylov_magnitude",
+                       {"omega", "dof"},
+                       per_amplitude,
+                       "|Froude-Krylov part of X_j| per m of wave amplitude"},
+                      table(result.froude_krylov_force, [](std::complex<double> v) { return std::abs(v); }));
+  std::vector<io::ResultsWriter::VariableId> ids;
+  for (const auto& name : names) {
+    ids.push_back(writer.add_time_series(
+        {fmt::format("force_{}", name),
+         {"time"},
+         "N",
+         fmt::format("exciting force on {} at the last frequency, wave amplitude A (N; N m for rotations)",
+                     name)}));
+  }
+  for (Eigen::Index n = 0; n < result.times.size(); ++n) {
+    writer.begin_step(result.times[n]);
+    for (std::size_t d = 0; d < nd; ++d) writer.set(ids[d], result.force_series[d][n]);
+    writer.end_step();
+  }
+}
+
 std::unique_ptr<PreparedRun> prepare_diffraction(io::CaseDocument& doc, io::CaseNode root) {
+  if (root.has("hull")) return prepare_hull_diffraction(doc, root);
   DiffractionInput in;
   in.case_file = doc.display_name();
   in.case_text = doc.resolved_text();

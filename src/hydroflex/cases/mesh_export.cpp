@@ -9,6 +9,8 @@
 
 #include "hydroflex/cases/hull_block.hpp"
 #include "hydroflex/cases/hydrostatics_case.hpp"
+#include "hydroflex/cases/radiation_hull.hpp"
+#include "hydroflex/cases/rankine_case_input.hpp"
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/geometry/free_surface_grid.hpp"
@@ -66,10 +68,84 @@ CellArray patch_ids(const geometry::PatchedMesh& m) {
   return a;
 }
 
+/// Rankine panels exactly as a run uses them (each panel's own vertices), with normal, area and
+/// extra cell arrays.
+void write_rankine_panels(const fs::path& path, const std::vector<rankine::Panel>& panels,
+                          std::vector<CellArray> extra = {}) {
+  std::vector<Vec3> points;
+  std::vector<std::vector<std::size_t>> cells;
+  CellArray normal{"normal", {}, 3};
+  CellArray area{"area", {}, 1};
+  for (const auto& p : panels) {
+    auto& cell = cells.emplace_back();
+    for (int k = 0; k < p.num_vertices; ++k) {
+      cell.push_back(points.size());
+      points.push_back(p.vertices[static_cast<std::size_t>(k)]);
+    }
+    normal.values.insert(normal.values.end(), {p.normal.x(), p.normal.y(), p.normal.z()});
+    area.values.push_back(p.area);
+  }
+  extra.insert(extra.begin(), {normal, area});
+  write_vtu(path, points, cells, io::VtkCellKind::polygon, extra);
+}
+
+/// `hydroflex mesh` of a Rankine case kind (radiation, diffraction, motions): the case read with the
+/// kind's own keys and defaults, and exactly the panels its run uses.
+core::RunSummary export_rankine_meshes(io::CaseDocument& doc, io::CaseNode root, const std::string& kind,
+                                       const fs::path& out_dir) {
+  const auto started = std::chrono::steady_clock::now();
+  core::RunSummary summary;
+  summary.case_kind = "mesh";
+  if (root.has("hull")) {
+    const HullRankineInput input = read_hull_rankine_input(doc, root);
+    doc.throw_if_problems();
+    const PlacedHullFlow flow = place_hull_flow(input);
+    fs::create_directories(out_dir);
+    write_panels(out_dir / "full_hull.vtu", flow.floating.placed);
+    write_rankine_panels(out_dir / "mean_wetted_hull.vtu", flow.setup.body);
+    const auto& nu = flow.setup.options.beach_damping;
+    write_rankine_panels(
+        out_dir / "free_surface.vtu", flow.setup.free_surface,
+        {CellArray{"beach_damping", std::vector<double>(nu.data(), nu.data() + nu.size()), 1}});
+    {
+      std::ofstream out(out_dir / "hydrostatics.json");
+      out << hydrostatics_json(flow.floating);
+    }
+    summary.notes.push_back(fmt::format(
+        "{} (hull): half mean wetted hull {} panels, half free surface {} panels, as the run uses them (hull "
+        "file frame shifted by the reference point x = {:.6g} m to the origin)",
+        kind, flow.setup.body.size(), flow.setup.free_surface.size(),
+        flow.floating.to_file_frame(Vec3(flow.reference_x, 0, 0)).x()));
+    summary.notes.push_back(fmt::format("waterline length {:.6g} m; free-surface stability estimate {:.4g} s",
+                                        flow.setup.waterline_length, flow.setup.estimated_stable_time_step));
+  } else {
+    const RankineCaseInput input = read_rankine_case_input(root, kind.c_str());
+    doc.throw_if_problems();
+    const RankineCaseSetup setup = make_rankine_setup(input);
+    fs::create_directories(out_dir);
+    write_rankine_panels(out_dir / "mean_wetted_hull.vtu", setup.hemisphere.body);
+    write_rankine_panels(out_dir / "free_surface.vtu", setup.hemisphere.free_surface);
+    summary.notes.push_back(
+        fmt::format("{} (built-in hemisphere): quarter body {} panels, quarter free surface {} panels, as "
+                    "the run uses them",
+                    kind, setup.hemisphere.body.size(), setup.hemisphere.free_surface.size()));
+  }
+  summary.steps = 1;
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  summary.warnings = core::warning_count();
+  summary.notes.push_back("meshes in " + out_dir.string());
+  return summary;
+}
+
 }  // namespace
 
 core::RunSummary export_meshes(io::CaseDocument& doc, const fs::path& out_dir) {
   auto root = doc.root();
+  if (root.has("case")) {
+    const std::string kind = root.text("case", "");
+    if (kind == "radiation" || kind == "diffraction" || kind == "motions")
+      return export_rankine_meshes(doc, root, kind, out_dir);
+  }
   const geometry::HullInput hull_input = read_hull_block(root.required_section("hull"));
   const FloatingCondition condition =
       read_condition_block(root.required_section("condition"), doc.display_name());

@@ -11,6 +11,13 @@
 ///   free_surface_report.csv  per patch: panels, aspect ratios, h_x range, F_h, largest stable Δt
 /// Keys read (besides hull/condition/water, docs/user/hydrostatics.md): `mesh:`, `free_surface:`
 /// and `sections:`; other top-level keys belong to the case kind and are not checked here.
+///
+/// A case of a Rankine kind (`case: radiation | diffraction | motions`) is read with that kind's
+/// own keys and defaults (`panels:`, `free_surface:` as the run reads them), and the files hold
+/// exactly the panels the run uses: mean_wetted_hull.vtu the half hull (or the quarter hemisphere)
+/// after the waterline snap and the dropped degenerate faces, free_surface.vtu its free-surface
+/// panels with the beach damping ν (1/s) per panel; plus full_hull.vtu and hydrostatics.json for
+/// hulls.
 #pragma once
 
 #include <filesystem>

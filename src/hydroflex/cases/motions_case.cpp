@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "hydroflex/cases/diffraction_case.hpp"
 #include "hydroflex/cases/rankine_case_input.hpp"
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/io/results_writer.hpp"
@@ -84,64 +85,17 @@ class MotionsRun final : public PreparedRun {
     io::ResultsWriter writer(context.output_directory,
                              {"motions", input_.case_file, input_.case_text,
                               input_.decay ? "motions: free decay" : "motions: response in regular waves"});
+    std::vector<FrequencyAxis> axes;
+    if (!input_.decay) {
+      axes.push_back({"ka", "deep-water wavenumber times body radius",
+                      ka_of(std::vector<double>(result.frequencies.data(),
+                                                result.frequencies.data() + result.frequencies.size()),
+                            radius, g)});
+    }
+    write_motion_results(writer, result, axes);
     const auto nd = result.dofs.size();
     std::vector<std::string> names;
     for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
-    writer.add_dimension("dof", nd);
-    writer.add_labels("dof", names);
-    if (!input_.decay) {
-      const auto nw = static_cast<std::size_t>(result.frequencies.size());
-      writer.add_dimension("omega", nw);
-      const std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
-      writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"}, omega);
-      writer.add_variable({"ka", {"omega"}, "1", "deep-water wavenumber times body radius"},
-                          ka_of(omega, radius, g));
-      const auto table = [&](auto part) {
-        std::vector<double> values;
-        for (const auto& row : result.rao) {
-          for (const auto& v : row) values.push_back(part(v));
-        }
-        return values;
-      };
-      writer.add_variable({"rao_magnitude",
-                           {"omega", "dof"},
-                           "m m-1",
-                           "|xi_j| per m of wave amplitude (rad/m for rotations)"},
-                          table([](std::complex<double> v) { return std::abs(v); }));
-      writer.add_variable({"rao_phase",
-                           {"omega", "dof"},
-                           "rad",
-                           "arg xi_j: q_j(t) = Re[A xi_j exp(i omega t)] with zeta_I(0,0,t) = A cos omega t"},
-                          table([](std::complex<double> v) { return std::arg(v); }));
-      writer.add_variable({"rao_re", {"omega", "dof"}, "m m-1", "Re xi_j"},
-                          table([](std::complex<double> v) { return v.real(); }));
-      writer.add_variable({"rao_im", {"omega", "dof"}, "m m-1", "Im xi_j"},
-                          table([](std::complex<double> v) { return v.imag(); }));
-    }
-    writer.add_variable(
-        {"added_mass_inf", {"dof", "dof"}, "kg", "infinite-frequency added mass a0 (SI)"},
-        std::vector<double>(result.added_mass_infinite.data(),
-                            result.added_mass_infinite.data() + result.added_mass_infinite.size()));
-    std::vector<io::ResultsWriter::VariableId> motion_ids, velocity_ids;
-    for (std::size_t d = 0; d < nd; ++d) {
-      const bool rotation = static_cast<int>(result.dofs[d]) >= 3;
-      motion_ids.push_back(writer.add_time_series({fmt::format("motion_{}", names[d]),
-                                                   {"time"},
-                                                   rotation ? "rad" : "m",
-                                                   fmt::format("{} displacement", names[d])}));
-      velocity_ids.push_back(writer.add_time_series({fmt::format("velocity_{}", names[d]),
-                                                     {"time"},
-                                                     rotation ? "rad s-1" : "m s-1",
-                                                     fmt::format("{} velocity", names[d])}));
-    }
-    for (Eigen::Index n = 0; n < result.times.size(); ++n) {
-      writer.begin_step(result.times[n]);
-      for (std::size_t d = 0; d < nd; ++d) {
-        writer.set(motion_ids[d], result.motion[d][n]);
-        writer.set(velocity_ids[d], result.velocity[d][n]);
-      }
-      writer.end_step();
-    }
     core::RunSummary summary;
     summary.case_kind = "motions";
     summary.steps = static_cast<std::size_t>(result.steps);
@@ -186,7 +140,68 @@ Vec3 read_vector(io::CaseNode& node, const char* key, const Vec3& default_value,
 
 }  // namespace
 
+void write_motion_results(io::ResultsWriter& writer, const rankine::MotionResult& result,
+                          const std::vector<FrequencyAxis>& axes) {
+  const auto nd = result.dofs.size();
+  std::vector<std::string> names;
+  for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
+  writer.add_dimension("dof", nd);
+  writer.add_labels("dof", names);
+  if (result.frequencies.size() > 0) {
+    const auto nw = static_cast<std::size_t>(result.frequencies.size());
+    writer.add_dimension("omega", nw);
+    const std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
+    writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"}, omega);
+    for (const auto& axis : axes)
+      writer.add_variable({axis.name, {"omega"}, "1", axis.long_name}, axis.values);
+    const auto table = [&](auto part) {
+      std::vector<double> values;
+      for (const auto& row : result.rao) {
+        for (const auto& v : row) values.push_back(part(v));
+      }
+      return values;
+    };
+    writer.add_variable(
+        {"rao_magnitude", {"omega", "dof"}, "m m-1", "|xi_j| per m of wave amplitude (rad/m for rotations)"},
+        table([](std::complex<double> v) { return std::abs(v); }));
+    writer.add_variable({"rao_phase",
+                         {"omega", "dof"},
+                         "rad",
+                         "arg xi_j: q_j(t) = Re[A xi_j exp(i omega t)] with zeta_I(0,0,t) = A cos omega t"},
+                        table([](std::complex<double> v) { return std::arg(v); }));
+    writer.add_variable({"rao_re", {"omega", "dof"}, "m m-1", "Re xi_j"},
+                        table([](std::complex<double> v) { return v.real(); }));
+    writer.add_variable({"rao_im", {"omega", "dof"}, "m m-1", "Im xi_j"},
+                        table([](std::complex<double> v) { return v.imag(); }));
+  }
+  writer.add_variable(
+      {"added_mass_inf", {"dof", "dof"}, "kg", "infinite-frequency added mass a0 (SI)"},
+      std::vector<double>(result.added_mass_infinite.data(),
+                          result.added_mass_infinite.data() + result.added_mass_infinite.size()));
+  std::vector<io::ResultsWriter::VariableId> motion_ids, velocity_ids;
+  for (std::size_t d = 0; d < nd; ++d) {
+    const bool rotation = static_cast<int>(result.dofs[d]) >= 3;
+    motion_ids.push_back(writer.add_time_series({fmt::format("motion_{}", names[d]),
+                                                 {"time"},
+                                                 rotation ? "rad" : "m",
+                                                 fmt::format("{} displacement", names[d])}));
+    velocity_ids.push_back(writer.add_time_series({fmt::format("velocity_{}", names[d]),
+                                                   {"time"},
+                                                   rotation ? "rad s-1" : "m s-1",
+                                                   fmt::format("{} velocity", names[d])}));
+  }
+  for (Eigen::Index n = 0; n < result.times.size(); ++n) {
+    writer.begin_step(result.times[n]);
+    for (std::size_t d = 0; d < nd; ++d) {
+      writer.set(motion_ids[d], result.motion[d][n]);
+      writer.set(velocity_ids[d], result.velocity[d][n]);
+    }
+    writer.end_step();
+  }
+}
+
 std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode root) {
+  if (root.has("hull")) return prepare_hull_motions(doc, root);
   MotionsInput in;
   in.case_file = doc.display_name();
   in.case_text = doc.resolved_text();
@@ -204,35 +219,12 @@ std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode
   in.radii = read_vector(mass, "radii_of_gyration", Vec3(r_horizontal, r_horizontal, r_vertical),
                          io::NumberRange::non_negative());
   mass.finish();
-  auto springs = root.section("springs");
-  for (const auto dof : {rankine::RigidDof::surge, rankine::RigidDof::sway, rankine::RigidDof::heave,
-                         rankine::RigidDof::roll, rankine::RigidDof::pitch, rankine::RigidDof::yaw}) {
-    const std::string name(rankine::dof_name(dof));
-    if (springs.has(name)) {
-      const bool rotation = static_cast<int>(dof) >= 3;
-      in.springs.emplace_back(
-          dof, springs.number(name, 0.0, io::NumberRange::non_negative(), rotation ? "N m/rad" : "N/m"));
-    }
-  }
-  springs.finish();
+  in.springs = read_springs(root);
   const bool has_decay = root.has("decay"), has_waves = root.has("waves");
   if (has_decay && has_waves) root.problem("decay", "expected either `decay` or `waves`, found both");
   if (!has_decay && !has_waves) root.problem("waves", "expected `decay: {dof, initial}` or `waves: {...}`");
   if (has_decay) {
-    auto decay = root.section("decay");
-    rankine::DecaySpec spec;
-    const std::string dof = decay.required_text("dof");
-    try {
-      spec.dof = rankine::dof_from_name(dof);
-      bool listed = false;
-      for (const auto d : in.dofs) listed = listed || d == spec.dof;
-      if (!listed) decay.problem("dof", fmt::format("expected one of the listed `dofs`, found {}", dof));
-    } catch (const core::InputError& e) {
-      decay.problem("dof", e.problems().front().message);
-    }
-    spec.initial = decay.required_number("initial", io::NumberRange::any(), "m or rad");
-    decay.finish();
-    in.decay = spec;
+    in.decay = read_decay(root, in.dofs);
   } else if (has_waves) {
     if (in.rankine.duration) {
       root.problem("time",

@@ -18,6 +18,7 @@
 #include "hydroflex/cases/rankine_case_input.hpp"
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
+#include "hydroflex/geometry/free_surface_grid.hpp"
 #include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/io/vtk_series_writer.hpp"
 #include "hydroflex/rankine/hemisphere_mesh.hpp"
@@ -26,15 +27,9 @@
 namespace hydroflex::cases {
 
 double kring_stability_coefficient(double aspect_ratio) {
-  // Kring (1994) eqs. 3.31–3.36 at F_h ≤ 1 (method.md §3.3 table): Δt_max √(g/h_x) by α = h_x/h_y.
-  constexpr std::array<std::array<double, 2>, 3> kTable{{{0.5, 1.084}, {1.0, 0.965}, {2.0, 0.766}}};
-  if (aspect_ratio <= kTable[0][0]) return kTable[0][1];
-  // The table obeys c(1/α) = c(α)√α (x ↔ y: c(0.5) = c(2)·√2 to 4 digits); beyond α = 2 the
-  // limit is then set by h_y as below α = 0.5 by h_x.
-  if (aspect_ratio > kTable[2][0]) return kTable[0][1] / std::sqrt(aspect_ratio);
-  const std::size_t k = aspect_ratio < kTable[1][0] ? 0 : 1;
-  const double s = (aspect_ratio - kTable[k][0]) / (kTable[k + 1][0] - kTable[k][0]);
-  return kTable[k][1] + s * (kTable[k + 1][1] - kTable[k][1]);
+  // One source for Kring's table (method.md §3.3) at zero speed: the geometry module's, which the
+  // ship free-surface grids use with F_h.
+  return geometry::stable_time_step_factor(aspect_ratio, 0.0);
 }
 
 StabilityEstimate estimate_free_surface_stability(const rankine::HemisphereRadiationSettings& settings,

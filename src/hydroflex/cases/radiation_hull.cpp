@@ -155,13 +155,9 @@ namespace hydroflex::cases {
 namespace {
 
 struct HullRadiationInput {
-  geometry::HullInput hull;
-  FloatingCondition condition;
-  geometry::HydrostaticsInput water;
-  HullRadiationSettings settings;
+  HullRankineInput rankine;
   std::vector<rankine::RigidDof> dofs;
   std::vector<double> frequencies;  // rad/s; empty: kL = 2 … 30
-  bool allow_unstable_time_step = false;
   std::string case_file;
   std::string case_text;
 };
@@ -173,25 +169,23 @@ class HullRadiationRun final : public PreparedRun {
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();
     const std::size_t warnings_before = core::warning_count();
-    const FloatingHull floating = float_hull(input_.hull, input_.condition, input_.water);
-    // Rotations about the hydrostatic reference point (hydrostatics.reference_x) on the waterplane.
-    const double x_ref = floating.hydrostatics.reference_x;
-    const auto placed = floating.placed.translated(core::Vec3(-x_ref, 0.0, 0.0));
-    HullRadiationSetup setup = hull_radiation_setup(placed, input_.settings, input_.water.gravity);
+    PlacedHullFlow hull_flow = place_hull_flow(input_.rankine);
+    const FloatingHull& floating = hull_flow.floating;
+    const double x_ref = hull_flow.reference_x;
+    HullRadiationSetup& setup = hull_flow.setup;
+    const auto& water = input_.rankine.water;
     auto& options = setup.options;
     options.dofs = input_.dofs;
-    options.density = input_.water.density;
-    options.allow_unstable_time_step = input_.allow_unstable_time_step;
     const double length = setup.waterline_length;
     if (input_.frequencies.empty()) {
       for (int i = 0; i < 29; ++i)
-        options.frequencies.push_back(std::sqrt((2.0 + i) * input_.water.gravity / length));
+        options.frequencies.push_back(std::sqrt((2.0 + i) * water.gravity / length));
     } else {
       options.frequencies = input_.frequencies;
     }
     const double omega_min = *std::min_element(options.frequencies.begin(), options.frequencies.end());
-    const double longest = 2.0 * core::kPi * input_.water.gravity / (omega_min * omega_min);
-    const double beach = input_.settings.free_surface.damping_lengths * length;
+    const double longest = 2.0 * core::kPi * water.gravity / (omega_min * omega_min);
+    const double beach = input_.rankine.settings.free_surface.damping_lengths * length;
     if (longest > 1.5 * beach) {
       core::warn(
           "radiation: the longest wave (omega = {:.4g} rad/s, wavelength {:.4g} m) exceeds 1.5 x the damping "
@@ -199,6 +193,7 @@ class HullRadiationRun final : public PreparedRun {
           "free_surface.damping_lengths and the extents)",
           omega_min, longest, beach);
     }
+    warn_unresolved_waves(input_.rankine, length, options.frequencies, "radiation");
     spdlog::info(
         "radiation: hull {}, L = {:.4g} m, {} body + {} free-surface panels (half), dt = {:.4g} s, {:.4g} s",
         floating.hull.mesh.name(), length, setup.body.size(), setup.free_surface.size(), options.time_step,
@@ -212,7 +207,10 @@ class HullRadiationRun final : public PreparedRun {
     io::ResultsWriter writer(context.output_directory, {"radiation", input_.case_file, input_.case_text,
                                                         "radiation: added mass and damping of a hull"});
     write_radiation_results(writer, result, {"kL", "deep-water wavenumber times waterline length"}, length,
-                            input_.water.gravity);
+                            water.gravity);
+    write_hull_scalars(writer, hull_flow,
+                       std::vector<double>(result.frequencies.data(),
+                                           result.frequencies.data() + result.frequencies.size()));
     core::RunSummary summary;
     summary.case_kind = "radiation";
     summary.steps = static_cast<std::size_t>(result.steps);
@@ -251,16 +249,32 @@ class HullRadiationRun final : public PreparedRun {
 
 }  // namespace
 
-std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::CaseNode root) {
-  HullRadiationInput in;
-  in.case_file = doc.display_name();
-  in.case_text = doc.resolved_text();
+void warn_unresolved_waves(const HullRankineInput& input, double waterline_length,
+                           const std::vector<double>& omega, const char* kind) {
+  constexpr double kPanelsPerWave = 15.0;
+  const double panel = waterline_length / input.settings.free_surface.panels_per_length;
+  std::vector<double> unresolved;
+  for (const double w : omega) {
+    const double wavelength = 2.0 * core::kPi * input.water.gravity / (w * w);
+    if (wavelength < kPanelsPerWave * panel) unresolved.push_back(w);
+  }
+  if (unresolved.empty()) return;
+  const double omega_max = std::sqrt(2.0 * core::kPi * input.water.gravity / (kPanelsPerWave * panel));
+  core::warn(
+      "{}: {} of {} frequencies (from omega = {:.4g} rad/s) have waves shorter than {} free-surface panels "
+      "(panel {:.4g} m = L/{:.4g}): expect errors above about 5 % there; resolved up to omega = {:.4g} rad/s "
+      "(kL = {:.3g}); raise free_surface.panels_per_length",
+      kind, unresolved.size(), omega.size(), *std::min_element(unresolved.begin(), unresolved.end()),
+      kPanelsPerWave, panel, input.settings.free_surface.panels_per_length, omega_max,
+      omega_max * omega_max * waterline_length / input.water.gravity);
+}
+
+HullRankineInput read_hull_rankine_input(io::CaseDocument& doc, io::CaseNode& root) {
+  HullRankineInput in;
   if (root.has("body")) root.problem("body", "give either `body:` (built-in shape) or `hull:`, not both");
   in.hull = read_hull_block(root.required_section("hull"));
   in.condition = read_condition_block(root.required_section("condition"), doc.display_name());
   in.water = read_water_block(root.section("water"));
-  in.dofs =
-      read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave, rankine::RigidDof::pitch});
   const HullRadiationSettings defaults;
   auto& s = in.settings;
   auto panels = root.section("panels");
@@ -284,8 +298,29 @@ std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::C
   s.duration = time.number("duration", 0.0, io::NumberRange::non_negative(), "s");
   in.allow_unstable_time_step = time.boolean("allow_unstable_time_step", false);
   time.finish();
-  in.frequencies = root.number_list("frequencies", io::NumberRange::positive());
   for (const char* key : {"mesh", "sections"}) root.accept(key);  // `hydroflex mesh` blocks
+  return in;
+}
+
+PlacedHullFlow place_hull_flow(const HullRankineInput& input) {
+  PlacedHullFlow result{float_hull(input.hull, input.condition, input.water), 0.0, {}};
+  // Rotations about the hydrostatic reference point (hydrostatics.reference_x) on the waterplane.
+  result.reference_x = result.floating.hydrostatics.reference_x;
+  const auto placed = result.floating.placed.translated(core::Vec3(-result.reference_x, 0.0, 0.0));
+  result.setup = hull_radiation_setup(placed, input.settings, input.water.gravity);
+  result.setup.options.density = input.water.density;
+  result.setup.options.allow_unstable_time_step = input.allow_unstable_time_step;
+  return result;
+}
+
+std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::CaseNode root) {
+  HullRadiationInput in;
+  in.case_file = doc.display_name();
+  in.case_text = doc.resolved_text();
+  in.rankine = read_hull_rankine_input(doc, root);
+  in.dofs =
+      read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave, rankine::RigidDof::pitch});
+  in.frequencies = root.number_list("frequencies", io::NumberRange::positive());
   if (!doc.ok()) return nullptr;
   return std::make_unique<HullRadiationRun>(std::move(in));
 }

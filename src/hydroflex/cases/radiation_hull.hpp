@@ -9,9 +9,12 @@
 
 #include <vector>
 
+#include "hydroflex/cases/case_kind.hpp"
+#include "hydroflex/cases/hull_block.hpp"
 #include "hydroflex/geometry/free_surface_grid.hpp"
 #include "hydroflex/geometry/hull_mesh.hpp"
 #include "hydroflex/geometry/mean_wetted_surface.hpp"
+#include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/rankine/radiation_solver.hpp"
 
 namespace hydroflex::cases {
@@ -48,5 +51,39 @@ struct HullRadiationSetup {
 [[nodiscard]] HullRadiationSetup hull_radiation_setup(const geometry::HullMesh& placed_hull,
                                                       const HullRadiationSettings& settings,
                                                       double gravity = core::kGravity);
+
+/// The keys every Rankine case kind with a `hull:` reads (docs/user/radiation.md, "Hulls"): hull,
+/// condition, water, panels (stations, girth), free_surface, time. Problems are recorded in the
+/// document.
+struct HullRankineInput {
+  geometry::HullInput hull;
+  FloatingCondition condition;
+  geometry::HydrostaticsInput water;
+  HullRadiationSettings settings;
+  bool allow_unstable_time_step = false;
+};
+[[nodiscard]] HullRankineInput read_hull_rankine_input(io::CaseDocument& doc, io::CaseNode& root);
+
+/// The hull floated in its condition, shifted so that the origin is the hydrostatic reference point
+/// on the waterplane (reference_x, earth frame before the shift; rotations and wave phases refer
+/// to it), and its half meshes and free-surface options (density and the unstable-step flag set).
+struct PlacedHullFlow {
+  FloatingHull floating;
+  double reference_x = 0.0;
+  HullRadiationSetup setup;
+};
+[[nodiscard]] PlacedHullFlow place_hull_flow(const HullRankineInput& input);
+
+/// Warns when waves of the run are shorter than 15 free-surface panels along x near the hull
+/// (h = L / free_surface.panels_per_length): the DTC mesh study (docs/validation.md) puts the error
+/// of the exciting forces above about 5 % there. Names the shortest resolved wave.
+void warn_unresolved_waves(const HullRankineInput& input, double waterline_length,
+                           const std::vector<double>& omega, const char* kind);
+
+/// The numbers a user needs to read a hull result, as results variables: reference_x (hull file
+/// frame), waterline_length, displacement_mass, body_panels, free_surface_panels and, when `omega`
+/// is not empty, encounter_frequency(omega) (= ω at zero speed). The omega dimension must exist.
+void write_hull_scalars(io::ResultsWriter& writer, const PlacedHullFlow& flow,
+                        const std::vector<double>& omega);
 
 }  // namespace hydroflex::cases

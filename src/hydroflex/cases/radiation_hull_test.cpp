@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hydroflex/cases/sphere_hull_fixture.hpp"
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/number_table.hpp"
 #include "hydroflex/geometry/hydrostatics.hpp"
@@ -21,40 +22,6 @@ namespace {
 
 using core::kGravity;
 using core::kPi;
-
-/// Closed sphere of radius 1 centred on the waterplane, latitude–longitude faces (poles as triangles).
-geometry::HullMesh sphere_hull(int num_polar, int num_azimuth) {
-  std::vector<core::Vec3> vertices{core::Vec3(0, 0, -1)};
-  for (int i = 1; i < num_polar; ++i) {
-    const double theta = kPi * i / num_polar;
-    for (int j = 0; j < num_azimuth; ++j) {
-      const double phi = 2 * kPi * j / num_azimuth;
-      vertices.emplace_back(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                            -std::cos(theta));
-    }
-  }
-  vertices.emplace_back(0, 0, 1);
-  const auto ring = [&](int i, int j) {
-    return static_cast<std::size_t>(1 + (i - 1) * num_azimuth +
-                                    ((j % num_azimuth) + num_azimuth) % num_azimuth);
-  };
-  std::vector<geometry::Face> faces;
-  for (int j = 0; j < num_azimuth; ++j) {
-    geometry::Face bottom;
-    bottom.vertex = {0, ring(1, j + 1), ring(1, j), geometry::kNoVertex};
-    faces.push_back(bottom);
-    for (int i = 1; i + 1 < num_polar; ++i) {
-      geometry::Face quad;
-      quad.vertex = {ring(i, j), ring(i, j + 1), ring(i + 1, j + 1), ring(i + 1, j)};
-      faces.push_back(quad);
-    }
-    geometry::Face top;
-    top.vertex = {ring(num_polar - 1, j), ring(num_polar - 1, j + 1), vertices.size() - 1,
-                  geometry::kNoVertex};
-    faces.push_back(top);
-  }
-  return geometry::HullMesh(vertices, faces).oriented();
-}
 
 /// Hulme's value at ka from a reference table (exact grid point).
 double table_value(const core::NumberTable& table, double ka, std::size_t column) {
@@ -74,16 +41,7 @@ double table_value(const core::NumberTable& table, double ka, std::size_t column
 // surge local flow ∂N1/∂z more coarsely than the built-in body's polar grid (which meets 3 %,
 // radiation_solver_test; docs/validation.md).
 TEST(HullRadiation, FloatingSphereThroughTheShipPathMatchesHulme) {
-  HullRadiationSettings settings;
-  settings.hull.num_stations = 40;
-  settings.hull.num_girth = 16;
-  settings.free_surface.panels_per_length = 20;
-  settings.free_surface.num_side = 30;
-  settings.free_surface.upstream_lengths = 20.0;
-  settings.free_surface.downstream_lengths = 20.0;
-  settings.free_surface.side_lengths = 20.0;
-  settings.free_surface.damping_lengths = 10.0;
-  settings.free_surface.stretching = 1.14;
+  const HullRadiationSettings settings = sphere_ship_path_settings();
   auto setup = hull_radiation_setup(sphere_hull(48, 64), settings);
   std::printf("sphere via the hull path: %zu body + %zu free-surface panels (half), L = %.4f m, dt %.4f s\n",
               setup.body.size(), setup.free_surface.size(), setup.waterline_length, setup.options.time_step);

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "hydroflex/core/error.hpp"
+
 namespace hydroflex::cases {
 
 RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind) {
@@ -114,6 +116,40 @@ std::vector<double> ka_of(const std::vector<double>& omega, double radius, doubl
   std::vector<double> ka;
   for (const double w : omega) ka.push_back(w * w * radius / gravity);
   return ka;
+}
+
+std::vector<std::pair<rankine::RigidDof, double>> read_springs(io::CaseNode& root) {
+  std::vector<std::pair<rankine::RigidDof, double>> result;
+  auto springs = root.section("springs");
+  for (const auto dof : {rankine::RigidDof::surge, rankine::RigidDof::sway, rankine::RigidDof::heave,
+                         rankine::RigidDof::roll, rankine::RigidDof::pitch, rankine::RigidDof::yaw}) {
+    const std::string name(rankine::dof_name(dof));
+    if (springs.has(name)) {
+      const bool rotation = static_cast<int>(dof) >= 3;
+      result.emplace_back(
+          dof, springs.number(name, 0.0, io::NumberRange::non_negative(), rotation ? "N m/rad" : "N/m"));
+    }
+  }
+  springs.finish();
+  return result;
+}
+
+std::optional<rankine::DecaySpec> read_decay(io::CaseNode& root, const std::vector<rankine::RigidDof>& dofs) {
+  if (!root.has("decay")) return std::nullopt;
+  auto decay = root.section("decay");
+  rankine::DecaySpec spec;
+  const std::string dof = decay.required_text("dof");
+  try {
+    spec.dof = rankine::dof_from_name(dof);
+    bool listed = false;
+    for (const auto d : dofs) listed = listed || d == spec.dof;
+    if (!listed) decay.problem("dof", fmt::format("expected one of the listed `dofs`, found {}", dof));
+  } catch (const core::InputError& e) {
+    decay.problem("dof", e.problems().front().message);
+  }
+  spec.initial = decay.required_number("initial", io::NumberRange::any(), "m or rad");
+  decay.finish();
+  return spec;
 }
 
 }  // namespace hydroflex::cases

@@ -7,11 +7,13 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hydroflex/io/case_reader.hpp"
 #include "hydroflex/rankine/diffraction_solver.hpp"
 #include "hydroflex/rankine/hemisphere_radiation.hpp"
+#include "hydroflex/rankine/motion_solver.hpp"
 
 namespace hydroflex::cases {
 
@@ -32,6 +34,13 @@ struct RankineCaseInput {
 /// Reads `dofs` (names; `defaults` when the key is absent).
 [[nodiscard]] std::vector<rankine::RigidDof> read_rankine_dofs(
     io::CaseNode& root, const std::vector<rankine::RigidDof>& defaults);
+
+/// The `springs` section: `<dof>: stiffness` (N/m or N m/rad) for any of the six dofs.
+[[nodiscard]] std::vector<std::pair<rankine::RigidDof, double>> read_springs(io::CaseNode& root);
+
+/// The `decay` section {dof (one of `dofs`), initial (m or rad)}; nothing when absent.
+[[nodiscard]] std::optional<rankine::DecaySpec> read_decay(io::CaseNode& root,
+                                                           const std::vector<rankine::RigidDof>& dofs);
 
 /// The `waves` section: amplitude, heading_deg, frequencies (rad/s) or ka (ω²a/g), ramp_periods,
 /// fit_periods.

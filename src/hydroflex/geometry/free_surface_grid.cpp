@@ -60,7 +60,12 @@ double stable_time_step_factor(double aspect_ratio, double froude_h) {
     return r;
   };
   const auto r = row(froude_h);
-  return (1.0 - ta) * r[ia] + ta * r[ia + 1];
+  const double tabulated = (1.0 - ta) * r[ia] + ta * r[ia + 1];
+  // Beyond α = 2 the saw-tooth limit is set by h_y: at low F_h the table obeys c(1/α) = c(α)√α
+  // (x ↔ y; c(0.5) = c(2)·√2 to 4 digits), so c(α) = c(0.5)/√α there; the speed-dependent columns
+  // are set by h_x alone. The smaller of the two rules.
+  if (aspect_ratio > kAlpha.back()) return std::min(tabulated, kTable[0][0] / std::sqrt(aspect_ratio));
+  return tabulated;
 }
 
 FreeSurfaceGrid make_free_surface_grid(const PatchedMesh& hull, const FreeSurfaceOptions& options) {

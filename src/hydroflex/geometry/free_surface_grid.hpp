@@ -54,8 +54,10 @@ struct FreeSurfaceGrid {
   std::vector<FreeSurfacePatchReport> report;
 };
 
-/// Largest stable Δt·√(g/h_x) from the table of method.md §3.3 [P] (bilinear in α and F_h; α
-/// clamped to [0.5, 2]; beyond F_h = 3 extrapolated as 0.170 (3/F_h)², the h^{3/2} law).
+/// Largest stable Δt·√(g/h_x) from the table of method.md §3.3 [P] — the project's one source of
+/// the free-surface stability estimate, at zero speed and at speed (bilinear in α = h_x/h_y and
+/// F_h = U/√(g h_x); below α = 0.5 the α = 0.5 row; above α = 2 the smaller of the α = 2 row and
+/// c(0.5)/√α, the limit set by h_y; beyond F_h = 3 extrapolated as 0.170 (3/F_h)², the h^{3/2} law).
 double stable_time_step_factor(double aspect_ratio, double froude_h);
 
 /// Grid around the mean wetted surface `hull` (its hull patch gives the stations and the waterline).

@@ -105,7 +105,8 @@ TEST(FreeSurfaceGrid, StableTimeStepTableOfMethodMd) {
   EXPECT_DOUBLE_EQ(stable_time_step_factor(1.0, 1.5), 0.965);
   EXPECT_DOUBLE_EQ(stable_time_step_factor(2.0, 2.0), 0.448);
   EXPECT_DOUBLE_EQ(stable_time_step_factor(1.0, 3.0), 0.170);
-  EXPECT_DOUBLE_EQ(stable_time_step_factor(4.0, 0.0), 0.766);          // α clamped to 2
+  EXPECT_DOUBLE_EQ(stable_time_step_factor(4.0, 0.0), 1.084 / 2.0);    // h_y sets it: c(0.5)/√α
+  EXPECT_DOUBLE_EQ(stable_time_step_factor(4.0, 2.0), 0.448);          // the speed column is lower
   EXPECT_NEAR(stable_time_step_factor(1.0, 6.0), 0.170 / 4.0, 1e-15);  // h^{3/2} law beyond F_h = 3
   EXPECT_NEAR(stable_time_step_factor(0.75, 1.0), 0.5 * (1.084 + 0.965), 1e-15);
 }

@@ -23,11 +23,12 @@ using core::kPi;
 
 namespace {
 
-constexpr double kQuarterCopies = 4.0;  // the stored quarter → the whole body
-
-/// The four reflections of the quarter about x = 0 and y = 0 as diagonal factors.
-constexpr std::array<std::array<double, 2>, 4> kReflections{
-    {{1.0, 1.0}, {-1.0, 1.0}, {1.0, -1.0}, {-1.0, -1.0}}};
+/// The reflections of the stored part onto the whole body as diagonal (x, y) factors: the four of
+/// a quarter about x = 0 and y = 0, or the two of a half about y = 0.
+std::vector<std::array<double, 2>> part_reflections(bool fore_aft_symmetric) {
+  if (fore_aft_symmetric) return {{1.0, 1.0}, {-1.0, 1.0}, {1.0, -1.0}, {-1.0, -1.0}};
+  return {{1.0, 1.0}, {1.0, -1.0}};
+}
 
 /// n_j of a rigid mode at a point with normal n (rotations about the origin).
 double mode_normal(RigidDof dof, const Vec3& point, const Vec3& normal) {
@@ -77,6 +78,9 @@ WaveRunOptions wave_run_options_from(const RadiationOptions& radiation) {
   o.boundary = radiation.boundary;
   o.allow_unstable_time_step = radiation.allow_unstable_time_step;
   o.vertical_step = radiation.vertical_step;
+  o.fore_aft_symmetric = radiation.fore_aft_symmetric;
+  o.beach_damping = radiation.beach_damping;
+  o.filter_patches = radiation.filter_patches;
   return o;
 }
 
@@ -124,10 +128,27 @@ WaveRunSteps wave_run_steps(const WaveRunOptions& options, double omega) {
   return s;
 }
 
-std::vector<DofGroup> group_dofs_by_parity(const std::vector<RigidDof>& dofs) {
+void validate_stored_part(const std::vector<Panel>& body, bool fore_aft_symmetric, const char* kind) {
+  validate_body_panels(body, fore_aft_symmetric ? 4.0 : 2.0);
+  for (const auto& p : body) {
+    for (int k = 0; k < p.num_vertices; ++k) {
+      const Vec3& v = p.vertices[static_cast<std::size_t>(k)];
+      if ((fore_aft_symmetric && v.x() < -1e-9) || v.y() < -1e-9) {
+        throw core::InputError(
+            "", 0, "body",
+            fmt::format("{} needs {}", kind,
+                        fore_aft_symmetric ? "the quarter x >= 0, y >= 0 of a doubly symmetric body"
+                                           : "the half y >= 0 of a port-starboard symmetric body"));
+      }
+    }
+  }
+}
+
+std::vector<DofGroup> group_dofs_by_parity(const std::vector<RigidDof>& dofs, bool fore_aft_symmetric) {
   std::map<std::pair<int, int>, std::vector<Eigen::Index>> groups;
   for (std::size_t d = 0; d < dofs.size(); ++d) {
-    const auto parity = dof_parity(dofs[d]);
+    auto parity = dof_parity(dofs[d]);
+    if (!fore_aft_symmetric) parity.x_plane = Parity::none;
     groups[{static_cast<int>(parity.x_plane), static_cast<int>(parity.y_plane)}].push_back(
         static_cast<Eigen::Index>(d));
   }
@@ -170,6 +191,7 @@ struct ParityGroupFlow::Impl {
   double omega = 0.0;
   double ramp_time = 0.0;
   double elevation_factor = 0.0;  ///< ρ g c
+  double copies = 4.0;            ///< c, copies of the stored part in the whole body
 
   [[nodiscard]] double now() const { return marcher->time(); }
   /// α_cos, α_sin and their rates at t (wave amplitude included).
@@ -194,7 +216,12 @@ ParityGroupFlow::ParityGroupFlow(const std::vector<Panel>& body_quarter,
   const auto nb = static_cast<Eigen::Index>(body_quarter.size());
   const auto nf = static_cast<Eigen::Index>(free_surface_quarter.size());
   const auto nw = static_cast<Eigen::Index>(options.frequencies.size());
-  m.elevation_factor = options.density * options.gravity * kQuarterCopies;
+  if (!options.fore_aft_symmetric) parity.x_plane = Parity::none;
+  const auto reflections = part_reflections(options.fore_aft_symmetric);
+  const double copies = static_cast<double>(reflections.size());  // the stored part → the whole body
+  const double part_weight = 1.0 / copies;
+  m.copies = copies;
+  m.elevation_factor = options.density * options.gravity * copies;
 
   // Incident-wave body data of this parity group for every frequency (centroid values), and the
   // Froude–Krylov integrals over the whole body.
@@ -207,14 +234,14 @@ ParityGroupFlow::ParityGroupFlow(const std::vector<Panel>& body_quarter,
     const double quarter_period = 0.5 * kPi / omega;
     for (Eigen::Index i = 0; i < nb; ++i) {
       const Panel& p = body_quarter[static_cast<std::size_t>(i)];
-      for (const auto& r : kReflections) {
+      for (const auto& r : reflections) {
         const Vec3 point(r[0] * p.centroid.x(), r[1] * p.centroid.y(), p.centroid.z());
         const Vec3 normal(r[0] * p.normal.x(), r[1] * p.normal.y(), p.normal.z());
         const double sign = sign_of(parity.x_plane, r[0]) * sign_of(parity.y_plane, r[1]);
         const double a = wave.velocity(point, 0.0).dot(normal);
         const double b = wave.velocity(point, quarter_period).dot(normal);
-        patterns_values(i, 2 * w) += 0.25 * sign * a;
-        patterns_values(i, 2 * w + 1) += 0.25 * sign * b;
+        patterns_values(i, 2 * w) += part_weight * sign * a;
+        patterns_values(i, 2 * w + 1) += part_weight * sign * b;
         for (Eigen::Index d = 0; d < nd; ++d) {
           const double nj = mode_normal(dofs_[static_cast<std::size_t>(d)], point, normal) * p.area;
           auto& fk = m.froude_krylov[static_cast<std::size_t>(w)];
@@ -279,7 +306,7 @@ ParityGroupFlow::ParityGroupFlow(const std::vector<Panel>& body_quarter,
       const VectorX potential = local.solve(data, VectorX()).body_potential;
       for (Eigen::Index j = 0; j < nd; ++j)
         added_mass_infinite_(j, k) =
-            options.density * kQuarterCopies * local_weights[static_cast<std::size_t>(j)].dot(potential);
+            options.density * copies * local_weights[static_cast<std::size_t>(j)].dot(potential);
       VectorX dz(nf);
       const double eps = options.vertical_step;
 #pragma omp parallel for schedule(dynamic, 8)
@@ -295,7 +322,9 @@ ParityGroupFlow::ParityGroupFlow(const std::vector<Panel>& body_quarter,
   FreeSurfaceMarcherOptions marcher_options{options.time_step, options.gravity,
                                             options.beach,     options.allow_unstable_time_step,
                                             std::nullopt,      options.filter_interval};
-  if (options.filter_rings > 0) {
+  marcher_options.beach_damping = options.beach_damping;
+  marcher_options.filter_patches = options.filter_patches;
+  if (options.filter_rings > 0 && options.fore_aft_symmetric) {
     // Quarter grid: sector 0 borders the plane y = 0, the last sector the plane x = 0.
     marcher_options.filter_grid =
         StructuredGrid{options.filter_rings, options.filter_sectors, parity.y_plane, parity.x_plane, false};
@@ -354,7 +383,7 @@ VectorX ParityGroupFlow::force() const {
     const auto a = m.amplitudes(m.now());
     const Eigen::Index p = 2 * m.frequency;
     for (Eigen::Index d = 0; d < nd; ++d) {
-      f[d] -= m.options.density * kQuarterCopies *
+      f[d] -= m.options.density * m.copies *
               (a[2] * m.pattern_body_force(d, p) + a[3] * m.pattern_body_force(d, p + 1));
     }
   }
@@ -392,16 +421,7 @@ DiffractionResult compute_diffraction(const std::vector<Panel>& body_quarter,
   if (!(options.amplitude > 0.0))
     throw core::InputError("", 0, "waves.amplitude",
                            fmt::format("expected a wave amplitude > 0 m, found {}", options.amplitude));
-  validate_body_panels(body_quarter, kQuarterCopies);
-  for (const auto& p : body_quarter) {
-    for (int k = 0; k < p.num_vertices; ++k) {
-      const Vec3& v = p.vertices[static_cast<std::size_t>(k)];
-      if (v.x() < -1e-9 || v.y() < -1e-9) {
-        throw core::InputError("", 0, "body",
-                               "diffraction needs the quarter x >= 0, y >= 0 of a doubly symmetric body");
-      }
-    }
-  }
+  validate_stored_part(body_quarter, options.fore_aft_symmetric, "diffraction");
   const auto nd = static_cast<Eigen::Index>(options.dofs.size());
   const auto nw = static_cast<Eigen::Index>(options.frequencies.size());
   DiffractionResult result;
@@ -418,7 +438,7 @@ DiffractionResult compute_diffraction(const std::vector<Panel>& body_quarter,
     warn_if_beyond_echo(options, omega, static_cast<double>(s.steps) * options.time_step, "diffraction");
   }
 
-  for (const auto& group : group_dofs_by_parity(options.dofs)) {
+  for (const auto& group : group_dofs_by_parity(options.dofs, options.fore_aft_symmetric)) {
     std::vector<RigidDof> dofs;
     for (const auto d : group.members) dofs.push_back(options.dofs[static_cast<std::size_t>(d)]);
     ParityGroupFlow flow(body_quarter, free_surface_quarter, group.parity, dofs, options, false);

@@ -50,6 +50,14 @@ struct WaveRunOptions {
   int filter_rings = 0;  ///< rings × sectors of the quarter free-surface grid (0: no filter)
   int filter_sectors = 0;
   int filter_interval = 20;
+  /// true: the stored meshes are the quarter x ≥ 0, y ≥ 0 of a doubly symmetric body (hemisphere);
+  /// false: the half y ≥ 0 of a port–starboard symmetric hull (ships; the dofs then group by their
+  /// parity about y = 0 alone: surge–heave–pitch and sway–roll–yaw).
+  bool fore_aft_symmetric = true;
+  /// ν per free-surface panel (1/s), replacing the radial `beach` when not empty (ship grids).
+  VectorX beach_damping;
+  /// Structured patches of a multi-block free surface for the low-pass filter (ship grids).
+  std::vector<FilterPatch> filter_patches;
   BoundaryProblemOptions boundary;
   bool allow_unstable_time_step = false;
   /// Step for ∂N/∂z on z = 0 of the local problem (as in RadiationOptions), m.
@@ -85,12 +93,13 @@ struct WaveRunSteps {
 };
 [[nodiscard]] WaveRunSteps wave_run_steps(const WaveRunOptions& options, double omega);
 
-/// The flow of one parity group on the stored quarter: the memory problem with the incident-wave
-/// patterns of every frequency, its free-surface marcher, and (optional) the local problem of the
-/// group's dofs for a moving body (a0 and ∂N_k/∂z on z = 0, radiation_solver.hpp).
+/// The flow of one parity group on the stored quarter or half (WaveRunOptions::fore_aft_symmetric): the
+/// memory problem with the incident-wave patterns of every frequency, its free-surface marcher, and
+/// (optional) the local problem of the group's dofs for a moving body (a0 and ∂N_k/∂z on z = 0,
+/// radiation_solver.hpp).
 class ParityGroupFlow {
  public:
-  ParityGroupFlow(const std::vector<Panel>& body_quarter, const std::vector<Panel>& free_surface_quarter,
+  ParityGroupFlow(const std::vector<Panel>& body_part, const std::vector<Panel>& free_surface_part,
                   DofParity parity, std::vector<RigidDof> dofs, const WaveRunOptions& options,
                   bool with_local_flow);
   ~ParityGroupFlow();
@@ -125,12 +134,19 @@ class ParityGroupFlow {
   double setup_seconds_ = 0.0;
 };
 
+/// Checks the stored part of a body mesh for a wave run: below z = 0 with normals into the body
+/// (validate_body_panels) and inside the quarter x, y ≥ 0 or the half y ≥ 0. Throws core::InputError.
+void validate_stored_part(const std::vector<Panel>& body, bool fore_aft_symmetric, const char* kind);
+
 /// The parity groups of a dof list (dof indices per group, ordered as std::map keys).
 struct DofGroup {
   DofParity parity;
   std::vector<Eigen::Index> members;  ///< indices into the dof list
 };
-[[nodiscard]] std::vector<DofGroup> group_dofs_by_parity(const std::vector<RigidDof>& dofs);
+/// With fore_aft_symmetric false (half bodies) only the parity about y = 0 separates the groups
+/// (the x-plane parity of every group is then Parity::none).
+[[nodiscard]] std::vector<DofGroup> group_dofs_by_parity(const std::vector<RigidDof>& dofs,
+                                                         bool fore_aft_symmetric = true);
 
 struct DiffractionOptions : WaveRunOptions {
   std::vector<RigidDof> dofs{RigidDof::surge, RigidDof::heave};

@@ -115,16 +115,17 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
   for (std::size_t i = 0; i < 6; ++i) {
     for (std::size_t j = 0; j < 6; ++j) {
       const auto pi = dof_parity(static_cast<RigidDof>(i)), pj = dof_parity(static_cast<RigidDof>(j));
-      if (pi.x_plane == pj.x_plane && pi.y_plane == pj.y_plane) continue;
+      if ((!options.fore_aft_symmetric || pi.x_plane == pj.x_plane) && pi.y_plane == pj.y_plane) continue;
       const auto a = static_cast<Eigen::Index>(i), b = static_cast<Eigen::Index>(j);
       if (options.body.mass(a, b) != 0.0 || options.body.restoring(a, b) != 0.0 ||
           options.body.springs(a, b) != 0.0) {
         throw core::InputError(
             "", 0, "mass.cog",
-            fmt::format(
-                "the body must be symmetric about x = 0 and y = 0: found a coupling between {} and {} "
-                "(centre of gravity off the z axis?)",
-                dof_name(static_cast<RigidDof>(i)), dof_name(static_cast<RigidDof>(j))));
+            fmt::format("the body must be symmetric about {}: found a coupling between {} and {} "
+                        "(centre of gravity off the {}?)",
+                        options.fore_aft_symmetric ? "x = 0 and y = 0" : "y = 0",
+                        dof_name(static_cast<RigidDof>(i)), dof_name(static_cast<RigidDof>(j)),
+                        options.fore_aft_symmetric ? "z axis" : "centreplane"));
       }
     }
   }
@@ -144,7 +145,7 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
       throw core::InputError("", 0, "waves.amplitude",
                              fmt::format("expected a wave amplitude > 0 m, found {}", options.amplitude));
   }
-  validate_body_panels(body_quarter, 4.0);
+  validate_stored_part(body_quarter, options.fore_aft_symmetric, "motions");
 
   const auto nd = static_cast<Eigen::Index>(options.dofs.size());
   const auto nw = options.decay ? Eigen::Index{0} : static_cast<Eigen::Index>(options.frequencies.size());
@@ -165,7 +166,7 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
 
   WaveRunOptions wave_options = options;
   if (options.decay) wave_options.frequencies.clear();
-  const auto groups = group_dofs_by_parity(options.dofs);
+  const auto groups = group_dofs_by_parity(options.dofs, options.fore_aft_symmetric);
   for (const auto& group : groups) {
     std::vector<RigidDof> dofs;
     std::vector<Eigen::Index> index;  // into 0..5

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "hydroflex/rankine/basis_flow.hpp"
 #include "hydroflex/rankine/boundary_problem.hpp"
 #include "hydroflex/rankine/free_surface_marcher.hpp"
 #include "hydroflex/rankine/hemisphere_mesh.hpp"
@@ -182,6 +183,32 @@ double median_step_seconds(FreeSurfaceMarcher& marcher, int steps) {
 ///    the explicit Dirichlet-to-Neumann marcher added;
 ///  - one time step, both forms (explicit N_f × N_f product; LU back-substitution), median of 20,
 ///    against the best of 5 reads of an array as large as the LU factors (the bandwidth bound).
+/// Forward-speed set-up (issue 10 target: basis flow, m-terms and LU < 60 s for ~2 000 half-hull
+/// panels): the double-body flow of a half hemisphere of `state.range(0)` panels (images about
+/// y = 0 and z = 0), its velocity gradients on the hull (three offsets each), the rigid m-terms,
+/// and ∇Φ, ∇∇Φ at as many free-surface points.
+void BM_BasisFlowSetup(benchmark::State& state) {
+  const int polar = std::max(2, static_cast<int>(std::lround(std::sqrt(static_cast<double>(state.range(0)) / 2.0))));
+  const auto body = hemisphere_panels(HemisphereMeshOptions{1.0, 4 * polar, polar, false, MeshPart::half});
+  Symmetry hull;
+  hull.y_plane = Parity::even;
+  std::vector<Vec3> points;
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    const double angle = core::kPi * static_cast<double>(i) / static_cast<double>(body.size());
+    const double radius = 1.05 + 3.0 * static_cast<double>(i % 50) / 50.0;
+    points.emplace_back(radius * std::cos(angle), radius * std::sin(angle), 0.0);
+  }
+  for (auto _ : state) {
+    const BasisFlow flow(body, hull, BasisFlowOptions{.speed = 1.0});
+    const auto m = rigid_m_terms(flow);
+    const auto samples = flow.samples(points);
+    benchmark::DoNotOptimize(m.data());
+    benchmark::DoNotOptimize(samples.data());
+  }
+  state.counters["body_panels"] = static_cast<double>(body.size());
+}
+BENCHMARK(BM_BasisFlowSetup)->Arg(500)->Arg(2000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
 void BM_Targets8000(benchmark::State& state) {
   // Body: 100 azimuth × 50 polar = 5 000 panels; free surface: 30 rings × 100 sectors = 3 000.
   // Argument: 0 constant panels, 1 bi-quadratic B-splines (periodic in azimuth).

@@ -1,0 +1,467 @@
+/// @file
+/// `case: diffraction` and `case: motions` with a `hull:` block: the half-body ship path of
+/// radiation_hull.hpp (mean wetted hull from section cuts, free-surface patches with their damping
+/// zone, images about y = 0) driving rankine::compute_diffraction / compute_motions with
+/// WaveRunOptions::fore_aft_symmetric = false. Zero speed. docs/user/diffraction.md,
+/// docs/user/motions.md ("Hulls").
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hydroflex/cases/diffraction_case.hpp"
+#include "hydroflex/cases/motions_case.hpp"
+#include "hydroflex/cases/radiation_case.hpp"
+#include "hydroflex/cases/radiation_hull.hpp"
+#include "hydroflex/cases/rankine_case_input.hpp"
+#include "hydroflex/core/error.hpp"
+#include "hydroflex/core/log.hpp"
+#include "hydroflex/io/results_writer.hpp"
+
+namespace hydroflex::cases {
+
+namespace {
+
+using core::Vec3;
+
+/// Default wavelengths of the hull wave runs, λ/L.
+const std::vector<double> kDefaultWavelengthRatios{0.5, 0.75, 1.0, 1.25, 1.5, 2.0};
+
+/// The `waves:` block of a hull run. Frequencies are resolved once L is known (after the cut).
+struct HullWavesInput {
+  double amplitude = 0.0;                 ///< m; 0: 0.002 L
+  double heading = core::kPi;             ///< rad (180°: head seas)
+  std::vector<double> frequencies;        ///< rad/s, or
+  std::vector<double> wavelength_ratios;  ///< λ/L
+  double ramp_periods = 3.0;
+  double fit_periods = 4.0;
+};
+
+HullWavesInput read_hull_waves(io::CaseNode& waves, double default_ramp_periods) {
+  HullWavesInput w;
+  w.amplitude = waves.number("amplitude", 0.0, io::NumberRange::non_negative(), "m (0: 0.002 L)");
+  w.heading = waves.angle_deg("heading_deg", 180.0);
+  const bool has_omega = waves.has("frequencies");
+  const bool has_ratio = waves.has("wavelength_ratios");
+  if (has_omega && has_ratio)
+    waves.problem("frequencies",
+                  "give either `frequencies` (rad/s) or `wavelength_ratios` (lambda/L), not both");
+  if (has_omega) w.frequencies = waves.number_list("frequencies", io::NumberRange::positive(), 1);
+  if (has_ratio) w.wavelength_ratios = waves.number_list("wavelength_ratios", io::NumberRange::positive(), 1);
+  if (!has_omega && !has_ratio) {
+    w.wavelength_ratios = kDefaultWavelengthRatios;
+    waves.accept("wavelength_ratios");
+  }
+  w.ramp_periods =
+      waves.number("ramp_periods", default_ramp_periods, io::NumberRange::non_negative(), "periods");
+  w.fit_periods = waves.number("fit_periods", 4.0, io::NumberRange::at_least(1.0), "periods");
+  return w;
+}
+
+/// ω of every wave (from λ/L with deep-water dispersion when given so).
+std::vector<double> resolve_frequencies(const HullWavesInput& w, double length, double gravity) {
+  if (!w.frequencies.empty()) return w.frequencies;
+  std::vector<double> omega;
+  for (const double r : w.wavelength_ratios)
+    omega.push_back(std::sqrt(2.0 * core::kPi * gravity / (r * length)));
+  return omega;
+}
+
+/// kL and λ/L axes of a hull result.
+std::vector<FrequencyAxis> hull_axes(const std::vector<double>& omega, double length, double gravity) {
+  FrequencyAxis kl{"kL", "deep-water wavenumber times waterline length", {}};
+  FrequencyAxis ratio{"wavelength_over_length", "deep-water wavelength over waterline length", {}};
+  for (const double w : omega) {
+    const double k = w * w / gravity;
+    kl.values.push_back(k * length);
+    ratio.values.push_back(2.0 * core::kPi / (k * length));
+  }
+  return {kl, ratio};
+}
+
+/// Settings a hull wave run shares (free surface from the ship path, waves).
+rankine::WaveRunOptions hull_wave_options(const PlacedHullFlow& flow, const HullWavesInput& waves,
+                                          double gravity) {
+  rankine::WaveRunOptions o = rankine::wave_run_options_from(flow.setup.options);
+  const double length = flow.setup.waterline_length;
+  o.amplitude = waves.amplitude > 0.0 ? waves.amplitude : 0.002 * length;
+  o.heading = waves.heading;
+  o.frequencies = resolve_frequencies(waves, length, gravity);
+  o.ramp_periods = waves.ramp_periods;
+  o.fit_periods = waves.fit_periods;
+  return o;
+}
+
+void warn_long_waves(const PlacedHullFlow& flow, const HullRankineInput& input,
+                     const std::vector<double>& omega, const char* kind) {
+  const double omega_min = *std::min_element(omega.begin(), omega.end());
+  const double longest = 2.0 * core::kPi * input.water.gravity / (omega_min * omega_min);
+  const double beach = input.settings.free_surface.damping_lengths * flow.setup.waterline_length;
+  if (longest > 1.5 * beach) {
+    core::warn(
+        "{}: the longest wave (omega = {:.4g} rad/s, wavelength {:.4g} m) exceeds 1.5 x the damping zone "
+        "width "
+        "{:.4g} m: expect reflections at the lowest frequencies (enlarge free_surface.damping_lengths and "
+        "the "
+        "extents)",
+        kind, omega_min, longest, beach);
+  }
+}
+
+struct HullDiffractionInput {
+  HullRankineInput rankine;
+  std::vector<rankine::RigidDof> dofs;
+  HullWavesInput waves;
+  std::string case_file;
+  std::string case_text;
+};
+
+class HullDiffractionRun final : public PreparedRun {
+ public:
+  explicit HullDiffractionRun(HullDiffractionInput input) : input_(std::move(input)) {}
+
+  core::RunSummary run(const RunContext& context) override {
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t warnings_before = core::warning_count();
+    const PlacedHullFlow flow = place_hull_flow(input_.rankine);
+    const double gravity = input_.rankine.water.gravity;
+    rankine::DiffractionOptions options;
+    static_cast<rankine::WaveRunOptions&>(options) = hull_wave_options(flow, input_.waves, gravity);
+    options.dofs = input_.dofs;
+    warn_long_waves(flow, input_.rankine, options.frequencies, "diffraction");
+    warn_unresolved_waves(input_.rankine, flow.setup.waterline_length, options.frequencies, "diffraction");
+    spdlog::info("diffraction: hull {}, L = {:.4g} m, {} body + {} free-surface panels (half), dt = {:.4g} s",
+                 flow.floating.hull.mesh.name(), flow.setup.waterline_length, flow.setup.body.size(),
+                 flow.setup.free_surface.size(), options.time_step);
+    rankine::DiffractionResult result;
+    try {
+      result = rankine::compute_diffraction(flow.setup.body, flow.setup.free_surface, options);
+    } catch (const core::InputError& e) {
+      throw_on_case_keys(e, input_.case_file);
+    }
+    io::ResultsWriter writer(context.output_directory,
+                             {"diffraction", input_.case_file, input_.case_text,
+                              "diffraction: exciting forces on a hull in regular waves"});
+    const std::vector<double> omega(result.frequencies.data(),
+                                    result.frequencies.data() + result.frequencies.size());
+    write_diffraction_results(writer, result, hull_axes(omega, flow.setup.waterline_length, gravity));
+    write_hull_scalars(writer, flow, omega);
+    core::RunSummary summary;
+    summary.case_kind = "diffraction";
+    summary.steps = static_cast<std::size_t>(result.steps);
+    summary.notes.push_back(
+        fmt::format("hull {}: L = {:.4g} m, displacement {:.6g} kg, heading {:.4g} deg; rotations and phases "
+                    "about x = {:.6g} "
+                    "m (hull file frame) on the waterplane",
+                    flow.floating.hull.mesh.name(), flow.setup.waterline_length,
+                    flow.floating.hydrostatics.displacement_mass, core::rad_to_deg(options.heading),
+                    flow.floating.to_file_frame(Vec3(flow.reference_x, 0, 0)).x()));
+    summary.notes.push_back(
+        fmt::format("{} memory unknowns per parity group; setup {:.2f} s, marching {:.2f} s", result.unknowns,
+                    result.setup_seconds, result.marching_seconds));
+    summary.notes.push_back(
+        fmt::format("time step {:.4g} s (stability limit {:.4g} s, grid estimate {:.4g} s)",
+                    options.time_step, result.stable_time_step, flow.setup.estimated_stable_time_step));
+    writer.finish(summary);
+    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.warnings = core::warning_count() - warnings_before;
+    summary.notes.push_back("results: " + writer.path().string());
+    return summary;
+  }
+
+ private:
+  HullDiffractionInput input_;
+};
+
+/// The `mass:` block of a hull (file-frame centre of gravity).
+struct HullMassInput {
+  std::optional<double> mass;             ///< kg; default ρ∇
+  std::optional<Vec3> cog;                ///< m, hull file frame; default (LCB, 0, condition.vcg)
+  std::optional<Vec3> radii_of_gyration;  ///< m; default (0.35 B, 0.25 L, 0.25 L)
+};
+
+struct HullMotionsInput {
+  HullRankineInput rankine;
+  std::vector<rankine::RigidDof> dofs;
+  HullMassInput mass;
+  std::vector<std::pair<rankine::RigidDof, double>> springs;
+  std::optional<rankine::DecaySpec> decay;
+  HullWavesInput waves;
+  std::string case_file;
+  std::string case_text;
+  int mass_line = 0;
+};
+
+/// Mass matrix and restoring about the reference point of a floated hull, with the equilibrium
+/// checks of the mass properties (1 % of the displacement and of L).
+struct HullBodyModel {
+  rankine::RigidBodyModel body;
+  double mass = 0.0;
+  Vec3 cog = Vec3::Zero();  ///< earth frame relative to the reference point
+  Vec3 radii = Vec3::Zero();
+};
+
+HullBodyModel hull_body_model(const PlacedHullFlow& flow, const HullMotionsInput& in) {
+  const auto& f = flow.floating;
+  const auto& hs = f.hydrostatics;
+  const double length = flow.setup.waterline_length;
+  HullBodyModel model;
+  model.mass = in.mass.mass.value_or(hs.displacement_mass);
+  // Centre of gravity in the earth frame (before the shift to the reference point).
+  Vec3 g_earth;
+  if (in.mass.cog) {
+    g_earth = f.placement.transform().apply(f.hull.transform.to_body_frame(*in.mass.cog));
+  } else {
+    if (!in.rankine.condition.vcg) {
+      throw core::InputError(
+          in.case_file, in.mass_line, "mass.cog",
+          "expected the centre of gravity [x, y, z] (m, hull file frame), or `condition.vcg`");
+    }
+    const Vec3 file_b = f.to_file_frame(hs.centre_of_buoyancy);
+    g_earth = f.placement.transform().apply(
+        f.hull.transform.to_body_frame(Vec3(file_b.x(), 0.0, *in.rankine.condition.vcg)));
+  }
+  std::vector<core::InputProblem> problems;
+  const double mass_error = model.mass / hs.displacement_mass - 1.0;
+  if (std::abs(mass_error) > 0.01) {
+    problems.push_back(
+        {in.case_file, in.mass_line, 0, "mass.mass",
+         fmt::format("expected the displacement {:.6g} kg within 1 % (hydrostatic equilibrium at the "
+                     "given condition), found {:.6g} kg ({:+.2f} %)",
+                     hs.displacement_mass, model.mass, 100.0 * mass_error)});
+  }
+  const double lever = (g_earth.x() - hs.centre_of_buoyancy.x()) / length;
+  if (std::abs(lever) > 0.01) {
+    problems.push_back(
+        {in.case_file, in.mass_line, 0, "mass.cog",
+         fmt::format("expected the centre of gravity above the centre of buoyancy within 1 % of L "
+                     "(x = {:.6g} m in the hull file frame), found {:+.2f} % of L",
+                     f.to_file_frame(hs.centre_of_buoyancy).x(), 100.0 * lever)});
+  }
+  if (std::abs(g_earth.y()) > 0.01 * hs.waterline_beam) {
+    problems.push_back(
+        {in.case_file, in.mass_line, 0, "mass.cog",
+         "expected the centre of gravity on the centreplane (y = 0): the hull is port-starboard "
+         "symmetric"});
+  }
+  if (!problems.empty()) throw core::InputError(std::move(problems));
+  model.cog = Vec3(g_earth.x() - flow.reference_x, 0.0, g_earth.z());
+  model.radii =
+      in.mass.radii_of_gyration.value_or(Vec3(0.35 * hs.waterline_beam, 0.25 * length, 0.25 * length));
+  model.body.mass = rankine::rigid_mass_matrix(model.mass, model.cog, model.radii);
+  // Restoring about the reference point with the weight at the centre of gravity.
+  geometry::HydrostaticsInput hin = in.rankine.water;
+  hin.reference_x = flow.reference_x;
+  hin.vcg = g_earth.z();
+  hin.mass = model.mass;
+  const geometry::Hydrostatics about = geometry::compute_hydrostatics(f.placed, hin);
+  auto& c = model.body.restoring;
+  c(2, 2) = about.c33;
+  c(2, 4) = c(4, 2) = about.c35;
+  c(4, 4) = about.c55;
+  c(3, 3) = about.c44.value_or(0.0);
+  for (const auto& [dof, k] : in.springs) {
+    const auto i = static_cast<Eigen::Index>(dof);
+    model.body.springs(i, i) = k;
+  }
+  return model;
+}
+
+class HullMotionsRun final : public PreparedRun {
+ public:
+  explicit HullMotionsRun(HullMotionsInput input) : input_(std::move(input)) {}
+
+  core::RunSummary run(const RunContext& context) override {
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t warnings_before = core::warning_count();
+    const PlacedHullFlow flow = place_hull_flow(input_.rankine);
+    const double gravity = input_.rankine.water.gravity;
+    const HullBodyModel model = hull_body_model(flow, input_);
+    rankine::MotionOptions options;
+    if (input_.decay) {
+      HullWavesInput none;
+      none.wavelength_ratios = {1.0};
+      static_cast<rankine::WaveRunOptions&>(options) = hull_wave_options(flow, none, gravity);
+      options.frequencies.clear();
+      options.decay = *input_.decay;
+      options.decay->duration = flow.setup.options.duration;
+    } else {
+      static_cast<rankine::WaveRunOptions&>(options) = hull_wave_options(flow, input_.waves, gravity);
+      warn_long_waves(flow, input_.rankine, options.frequencies, "motions");
+      warn_unresolved_waves(input_.rankine, flow.setup.waterline_length, options.frequencies, "motions");
+    }
+    options.dofs = input_.dofs;
+    options.body = model.body;
+    spdlog::info("motions: hull {}, L = {:.4g} m, {} body + {} free-surface panels (half), dt = {:.4g} s, {}",
+                 flow.floating.hull.mesh.name(), flow.setup.waterline_length, flow.setup.body.size(),
+                 flow.setup.free_surface.size(), options.time_step,
+                 input_.decay ? "free decay" : "regular waves");
+    rankine::MotionResult result;
+    try {
+      result = rankine::compute_motions(flow.setup.body, flow.setup.free_surface, options);
+    } catch (const core::InputError& e) {
+      throw_on_case_keys(e, input_.case_file);
+    }
+    io::ResultsWriter writer(context.output_directory, {"motions", input_.case_file, input_.case_text,
+                                                        input_.decay ? "motions: free decay of a hull"
+                                                                     : "motions: hull in regular waves"});
+    const std::vector<double> omega(result.frequencies.data(),
+                                    result.frequencies.data() + result.frequencies.size());
+    write_motion_results(
+        writer, result,
+        input_.decay ? std::vector<FrequencyAxis>{} : hull_axes(omega, flow.setup.waterline_length, gravity));
+    write_hull_scalars(writer, flow, omega);
+    if (!input_.decay) {
+      // heave/A, pitch/(kA): the usual non-dimensional RAOs.
+      std::vector<double> scaled;
+      for (std::size_t w = 0; w < result.rao.size(); ++w) {
+        const double k = omega[w] * omega[w] / gravity;
+        for (std::size_t d = 0; d < result.dofs.size(); ++d) {
+          const bool rotation = static_cast<int>(result.dofs[d]) >= 3;
+          scaled.push_back(std::abs(result.rao[w][d]) / (rotation ? k : 1.0));
+        }
+      }
+      writer.add_variable({"rao_nondimensional",
+                           {"omega", "dof"},
+                           "1",
+                           "|xi_j|/A for translations, |xi_j|/(k A) for rotations"},
+                          scaled);
+    }
+    writer.add_variable({"mass", {}, "kg", "mass of the hull"}, {model.mass});
+    writer.add_dimension("axis", 3);
+    writer.add_labels("axis", {"x", "y", "z"});
+    writer.add_variable(
+        {"radii_of_gyration", {"axis"}, "m", "radii of gyration about x, y, z through the centre of gravity"},
+        {model.radii.x(), model.radii.y(), model.radii.z()});
+    core::RunSummary summary;
+    summary.case_kind = "motions";
+    summary.steps = static_cast<std::size_t>(result.steps);
+    summary.notes.push_back(fmt::format(
+        "hull {}: L = {:.4g} m, mass {:.6g} kg, radii of gyration ({:.4g}, {:.4g}, {:.4g}) m; rotations and "
+        "phases "
+        "about x = {:.6g} m (hull file frame) on the waterplane",
+        flow.floating.hull.mesh.name(), flow.setup.waterline_length, model.mass, model.radii.x(),
+        model.radii.y(), model.radii.z(), flow.floating.to_file_frame(Vec3(flow.reference_x, 0, 0)).x()));
+    summary.notes.push_back(
+        fmt::format("{} memory unknowns per parity group; setup {:.2f} s, marching {:.2f} s", result.unknowns,
+                    result.setup_seconds, result.marching_seconds));
+    summary.notes.push_back(fmt::format("time step {:.4g} s (stability limit {:.4g} s)", options.time_step,
+                                        result.stable_time_step));
+    if (input_.decay) {
+      for (std::size_t d = 0; d < result.dofs.size(); ++d) {
+        if (result.dofs[d] != input_.decay->dof) continue;
+        const auto a = rankine::analyse_decay(result.motion[d], options.time_step);
+        summary.notes.push_back(
+            a.cycles > 0 ? fmt::format("{} decay: natural period {:.4f} s, log decrement {:.4f} "
+                                       "({} cycles)",
+                                       rankine::dof_name(result.dofs[d]), a.period, a.log_decrement, a.cycles)
+                         : fmt::format("{} decay: fewer than two cycles in the record",
+                                       rankine::dof_name(result.dofs[d])));
+      }
+    }
+    writer.finish(summary);
+    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.warnings = core::warning_count() - warnings_before;
+    summary.notes.push_back("results: " + writer.path().string());
+    return summary;
+  }
+
+ private:
+  HullMotionsInput input_;
+};
+
+std::optional<Vec3> read_optional_vector(io::CaseNode& node, const char* key, io::NumberRange range) {
+  if (!node.has(key)) return std::nullopt;
+  const auto values = node.number_list(key, range, 3);
+  if (values.size() != 3) {
+    node.problem(key, fmt::format("expected 3 numbers [x, y, z], found {}", values.size()));
+    return std::nullopt;
+  }
+  return Vec3(values[0], values[1], values[2]);
+}
+
+}  // namespace
+
+/// Numbers a user needs to read a hull result, as variables (not string attributes).
+void write_hull_scalars(io::ResultsWriter& writer, const PlacedHullFlow& flow,
+                        const std::vector<double>& omega) {
+  writer.add_variable(
+      {"reference_x",
+       {},
+       "m",
+       "x of the reference point of rotations and wave phases (hull file frame; y = 0, on the "
+       "calm waterplane)"},
+      {flow.floating.to_file_frame(Vec3(flow.reference_x, 0.0, 0.0)).x()});
+  writer.add_variable(
+      {"waterline_length", {}, "m", "waterline length L of the mean wetted hull (kL, lambda/L)"},
+      {flow.setup.waterline_length});
+  writer.add_variable({"displacement_mass", {}, "kg", "rho times the displaced volume"},
+                      {flow.floating.hydrostatics.displacement_mass});
+  writer.add_variable({"body_panels", {}, "1", "panels of the half mean wetted hull used by the run"},
+                      {static_cast<double>(flow.setup.body.size())});
+  writer.add_variable(
+      {"free_surface_panels", {}, "1", "free-surface panels of the half domain used by the run"},
+      {static_cast<double>(flow.setup.free_surface.size())});
+  // Zero speed: the encounter frequency is the wave frequency (kept beside it for the later runs
+  // at speed, ω_e = ω − kU cos β).
+  if (!omega.empty())
+    writer.add_variable({"encounter_frequency", {"omega"}, "rad s-1", "encounter frequency omega_e"}, omega);
+}
+
+std::unique_ptr<PreparedRun> prepare_hull_diffraction(io::CaseDocument& doc, io::CaseNode root) {
+  HullDiffractionInput in;
+  in.case_file = doc.display_name();
+  in.rankine = read_hull_rankine_input(doc, root);
+  if (in.rankine.settings.duration > 0.0) {
+    root.problem("time",
+                 "diffraction takes no `time.duration`: each frequency runs waves.ramp_periods + "
+                 "waves.fit_periods wave periods");
+  }
+  in.dofs =
+      read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave, rankine::RigidDof::pitch});
+  auto waves = root.section("waves");
+  in.waves = read_hull_waves(waves, 3.0);
+  waves.finish();
+  in.case_text = doc.resolved_text();
+  if (!doc.ok()) return nullptr;
+  return std::make_unique<HullDiffractionRun>(std::move(in));
+}
+
+std::unique_ptr<PreparedRun> prepare_hull_motions(io::CaseDocument& doc, io::CaseNode root) {
+  HullMotionsInput in;
+  in.case_file = doc.display_name();
+  in.rankine = read_hull_rankine_input(doc, root);
+  in.dofs = read_rankine_dofs(root, {rankine::RigidDof::heave, rankine::RigidDof::pitch});
+  auto mass = root.section("mass");
+  in.mass_line = mass.line();
+  in.mass.mass = mass.optional_number("mass", io::NumberRange::positive(), "kg");
+  in.mass.cog = read_optional_vector(mass, "cog", io::NumberRange::any());
+  in.mass.radii_of_gyration = read_optional_vector(mass, "radii_of_gyration", io::NumberRange::positive());
+  mass.finish();
+  in.springs = read_springs(root);
+  const bool has_decay = root.has("decay"), has_waves = root.has("waves");
+  if (has_decay && has_waves) root.problem("decay", "expected either `decay` or `waves`, found both");
+  if (has_decay) {
+    in.decay = read_decay(root, in.dofs);
+  } else {
+    if (in.rankine.settings.duration > 0.0) {
+      root.problem("time",
+                   "a wave run takes no `time.duration`: each frequency runs waves.ramp_periods + "
+                   "waves.fit_periods wave periods");
+    }
+    auto waves = root.section("waves");
+    in.waves = read_hull_waves(waves, 8.0);
+    waves.finish();
+  }
+  in.case_text = doc.resolved_text();
+  if (!doc.ok()) return nullptr;
+  return std::make_unique<HullMotionsRun>(std::move(in));
+}
+
+}  // namespace hydroflex::cases
