@@ -36,7 +36,8 @@ std::size_t NumberTable::column(const std::string& name) const {
   throw InputError(source, 0, name, "expected a column named '" + name + "', found: " + known);
 }
 
-NumberTable read_number_table(const std::filesystem::path& path) {
+NumberTable read_number_table(const std::filesystem::path& path,
+                              const std::vector<std::string>& text_columns) {
   NumberTable table;
   table.source = path.string();
   std::ifstream file(path);
@@ -45,6 +46,7 @@ NumberTable read_number_table(const std::filesystem::path& path) {
   int line_number = 0;
   bool header = true;
   std::vector<InputProblem> problems;
+  std::vector<std::size_t> text_index;  // header position of each text column (npos when absent)
   while (std::getline(file, line)) {
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -53,11 +55,27 @@ NumberTable read_number_table(const std::filesystem::path& path) {
     if (header) {
       table.columns = split(line);
       header = false;
+      for (const auto& name : text_columns) {
+        std::size_t index = std::string::npos;
+        for (std::size_t i = 0; i < table.columns.size(); ++i)
+          if (table.columns[i] == name) index = i;
+        text_index.push_back(index);
+      }
       continue;
     }
     std::vector<double> row;
+    std::vector<std::string> text(text_columns.size());
     for (const auto& cell : split(line)) {
-      if (cell.empty()) {
+      bool is_text = false;
+      for (std::size_t t = 0; t < text_index.size(); ++t) {
+        if (text_index[t] == row.size()) {
+          text[t] = cell;
+          is_text = true;
+        }
+      }
+      if (is_text) {
+        row.push_back(std::nan(""));
+      } else if (cell.empty()) {
         row.push_back(std::nan(""));
       } else if (cell == "inf" || cell == "+inf") {
         row.push_back(std::numeric_limits<double>::infinity());
@@ -81,6 +99,8 @@ NumberTable read_number_table(const std::filesystem::path& path) {
       }
     }
     table.rows.push_back(std::move(row));
+    table.text.push_back(std::move(text));
+    table.line_numbers.push_back(line_number);
   }
   if (header) problems.push_back({table.source, line_number, 0, "", "expected a header line, found none"});
   if (!problems.empty()) throw InputError(std::move(problems));

@@ -36,6 +36,20 @@ TEST(NumberTable, ReadsCommentsHeaderEmptyCellsAndInfinities) {
   EXPECT_THROW((void)table.column("omega"), InputError);
 }
 
+TEST(NumberTable, TextColumnsHoldLabelsAndRowsKnowTheirLines) {
+  const auto path = write("hf_number_table_text.csv", "# note\nname,mass\nS1,2.5\n\nS2,3\n");
+  const auto table = read_number_table(path, {"name"});
+  ASSERT_EQ(table.rows.size(), 2U);
+  EXPECT_EQ(table.text[0][0], "S1");
+  EXPECT_EQ(table.text[1][0], "S2");
+  EXPECT_TRUE(std::isnan(table.rows[1][0]));
+  EXPECT_DOUBLE_EQ(table.rows[1][1], 3.0);
+  EXPECT_EQ(table.line_numbers[0], 3);
+  EXPECT_EQ(table.line_numbers[1], 5);
+  // Without naming the column, the label is a bad number.
+  EXPECT_THROW((void)read_number_table(path), InputError);
+}
+
 TEST(NumberTable, BadCellsAreReportedWithFileAndLine) {
   const auto path = write("hf_number_table_bad.csv", "a,b\n1,2\n3,x4\n5,6e\n");
   try {

@@ -9,7 +9,8 @@ hydroflex_add_sources(
   section_cut.cpp
   hull_input.cpp
   mean_wetted_surface.cpp
-  free_surface_grid.cpp)
+  free_surface_grid.cpp
+  mass_distribution.cpp)
 hydroflex_add_test(hull_mesh_test LABELS unit geometry)
 hydroflex_add_test(mesh_readers_test LABELS unit geometry)
 hydroflex_add_test(hydrostatics_test LABELS unit geometry)
@@ -18,3 +19,4 @@ hydroflex_add_test(section_cut_test LABELS unit geometry)
 hydroflex_add_test(mean_wetted_surface_test LABELS unit geometry)
 hydroflex_add_benchmark(geometry_benchmark)
 hydroflex_add_test(hull_input_test LABELS unit geometry)
+hydroflex_add_test(mass_distribution_test LABELS unit geometry)

@@ -10,6 +10,7 @@
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
+#include "hydroflex/geometry/mass_distribution.hpp"
 #include "hydroflex/rankine/hemisphere_mesh.hpp"
 
 namespace hydroflex::rankine {
@@ -17,17 +18,8 @@ namespace hydroflex::rankine {
 using core::kPi;
 
 MatrixX rigid_mass_matrix(double mass, const Vec3& cog, const Vec3& radii_of_gyration) {
-  MatrixX m = MatrixX::Zero(6, 6);
-  Eigen::Matrix3d cross;  // [x_G]×
-  cross << 0.0, -cog.z(), cog.y(), cog.z(), 0.0, -cog.x(), -cog.y(), cog.x(), 0.0;
-  m.topLeftCorner(3, 3) = mass * Eigen::Matrix3d::Identity();
-  // Momentum m(v + ω × x_G) = m(v − [x_G]× ω).
-  m.topRightCorner(3, 3) = -mass * cross;
-  m.bottomLeftCorner(3, 3) = mass * cross;
-  const Eigen::Matrix3d inertia_cog = mass * radii_of_gyration.cwiseAbs2().asDiagonal();
-  m.bottomRightCorner(3, 3) =
-      inertia_cog + mass * (cog.squaredNorm() * Eigen::Matrix3d::Identity() - cog * cog.transpose());
-  return m;
+  // One implementation of the rigid-body mass matrix: geometry/mass_distribution.hpp.
+  return geometry::rigid_mass_matrix(mass, cog, mass * radii_of_gyration.cwiseAbs2().asDiagonal());
 }
 
 MatrixX hemisphere_restoring(double radius, double density, double gravity, double mass, double cog_z) {
