@@ -98,6 +98,18 @@ class WettedSurfaceBuilder {
     build(hull);
     return surface_;
   }
+  /// Clip `hull` to signed_height(vertex) ≤ 0, `signed_height` called once per vertex: e.g. the
+  /// mesh kept in its body frame and s = z′ − ζ(x′, y′) of the posed vertex x′ = R x + t. Since a
+  /// rigid transform is affine, the wetted part found in the body frame is the posed one's (the
+  /// points and normals come back in the frame of `hull`), and no posed copy of the mesh is made.
+  template <typename SignedHeight>
+  const WettedSurface& clip_by_signed_height(const HullMesh& hull, SignedHeight&& signed_height) {
+    const auto& vertices = hull.vertices();
+    signed_height_.resize(vertices.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) signed_height_[i] = signed_height(vertices[i]);
+    build(hull);
+    return surface_;
+  }
   /// Clip against the calm water plane z = 0.
   const WettedSurface& clip_calm(const HullMesh& hull) {
     return clip(hull, [](double, double) { return 0.0; });

@@ -4,6 +4,7 @@ hydroflex_add_sources(panel.cpp panel_integrals.cpp symmetry.cpp hemisphere_mesh
                       boundary_problem.cpp surface_basis.cpp rigid_modes.cpp free_surface_filter.cpp
                       free_surface_marcher.cpp radiation_solver.cpp hemisphere_radiation.cpp)
 hydroflex_add_sources(diffraction_solver.cpp motion_solver.cpp)
+hydroflex_add_sources(nonlinear_froude_krylov.cpp)
 hydroflex_add_test(panel_integrals_test LABELS unit rankine)
 hydroflex_add_test(boundary_problem_test LABELS unit rankine)
 hydroflex_add_test(dense_lu_test LABELS unit rankine)
@@ -15,3 +16,5 @@ hydroflex_add_test(diffraction_solver_test LABELS validation rankine)
 hydroflex_add_test(motion_solver_test LABELS validation rankine)
 hydroflex_add_test(rankine_slow_test LABELS validation slow rankine)
 hydroflex_add_benchmark(rankine_benchmark)
+hydroflex_add_test(nonlinear_froude_krylov_test LABELS unit validation rankine)
+hydroflex_add_benchmark(nonlinear_froude_krylov_benchmark)

@@ -1,0 +1,99 @@
+/// @file
+/// Weakly nonlinear Froude–Krylov and restoring integral over the instantaneous wetted hull.
+#include "hydroflex/rankine/nonlinear_froude_krylov.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hydroflex/core/error.hpp"
+
+namespace hydroflex::rankine {
+
+using core::Vec3;
+
+NonlinearFroudeKrylov::NonlinearFroudeKrylov(const geometry::HullMesh& hull,
+                                             const NonlinearFroudeKrylovOptions& options)
+    : hull_(hull.full()), options_(options) {
+  std::vector<core::InputProblem> problems;
+  if (!(options_.density > 0.0) || !std::isfinite(options_.density))
+    problems.push_back({"", 0, 0, "density", "expected a positive density (kg/m³)"});
+  if (!(options_.gravity > 0.0) || !std::isfinite(options_.gravity))
+    problems.push_back({"", 0, 0, "gravity", "expected a positive gravity (m/s²)"});
+  if (hull_.num_panels() == 0)
+    problems.push_back({"", 0, 0, "hull", "expected a hull mesh, found no panels"});
+  if (!problems.empty()) throw core::InputError(std::move(problems));
+  NonlinearFroudeKrylovLoads rest;
+  integrate({}, 0.0, nullptr, false, rest);
+  still_water_ = rest.generalised_force;
+}
+
+void NonlinearFroudeKrylov::compute(const std::array<double, 6>& motions, double time,
+                                    const waves::IncidentWave* wave,
+                                    NonlinearFroudeKrylovLoads& loads) const {
+  integrate(motions, time, wave, options_.subtract_still_water, loads);
+}
+
+NonlinearFroudeKrylovLoads NonlinearFroudeKrylov::compute(const std::array<double, 6>& motions, double time,
+                                                          const waves::IncidentWave* wave) const {
+  NonlinearFroudeKrylovLoads loads;
+  compute(motions, time, wave, loads);
+  return loads;
+}
+
+void NonlinearFroudeKrylov::integrate(const std::array<double, 6>& motions, double time,
+                                      const waves::IncidentWave* wave, bool subtract,
+                                      NonlinearFroudeKrylovLoads& loads) const {
+  const geometry::RigidTransform pose = geometry::RigidTransform::from_motions(motions);
+  const waves::IncidentWave* incident = options_.froude_krylov ? wave : nullptr;
+  const double rho = options_.density;
+  const double rho_g = rho * options_.gravity;
+  const bool restoring = options_.restoring;
+  const bool wheeler = options_.stretching == CrestStretching::wheeler;
+  // Clip in the body frame by the posed vertex's height above the incident-wave surface.
+  const geometry::WettedSurface& wet = builder_.clip_by_signed_height(hull_, [&](const Vec3& vertex) {
+    const Vec3 posed = pose.apply(vertex);
+    return incident != nullptr ? posed.z() - incident->elevation(posed.x(), posed.y(), time) : posed.z();
+  });
+  const auto pressure = [&](const Vec3& point) {
+    double p = restoring ? -rho_g * point.z() : 0.0;
+    if (incident != nullptr) {
+      if (wheeler) {
+        const double elevation = incident->elevation(point.x(), point.y(), time);
+        p += incident->dynamic_pressure(Vec3(point.x(), point.y(), point.z() - elevation), time, rho);
+      } else {
+        p += incident->dynamic_pressure(Vec3(point.x(), point.y(), std::min(point.z(), 0.0)), time, rho);
+      }
+    }
+    return p;
+  };
+  Vec3 force = Vec3::Zero();
+  Vec3 moment = Vec3::Zero();
+  double area = 0.0;
+  loads.panels.clear();
+  const std::vector<geometry::QuadraturePoint>& points = wet.points();
+  for (const geometry::WettedPanel& panel : wet.panels()) {
+    const Vec3 centroid = pose.apply(panel.centroid);
+    Vec3 panel_force = Vec3::Zero();
+    Vec3 panel_moment = Vec3::Zero();  // about the centroid
+    for (std::size_t q = panel.first_point; q < panel.first_point + panel.num_points; ++q) {
+      const Vec3 position = pose.apply(points[q].position);
+      const Vec3 f = (pressure(position) * points[q].weight) * (pose.rotation * points[q].normal);
+      panel_force += f;
+      panel_moment += (position - centroid).cross(f);
+    }
+    force += panel_force;
+    moment += panel_moment + (centroid - options_.moment_reference).cross(panel_force);
+    area += panel.area;
+    if (options_.panel_loads)
+      loads.panels.push_back({panel.source_panel, centroid, panel_force, panel_moment});
+  }
+  loads.wetted_area = area;
+  for (int i = 0; i < 3; ++i) {
+    loads.generalised_force[static_cast<std::size_t>(i)] = force(i);
+    loads.generalised_force[static_cast<std::size_t>(i) + 3] = moment(i);
+  }
+  if (subtract)
+    for (std::size_t i = 0; i < 6; ++i) loads.generalised_force[i] -= still_water_[i];
+}
+
+}  // namespace hydroflex::rankine
