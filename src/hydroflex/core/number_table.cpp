@@ -73,9 +73,7 @@ NumberTable read_number_table(const std::filesystem::path& path,
           is_text = true;
         }
       }
-      if (is_text) {
-        row.push_back(std::nan(""));
-      } else if (cell.empty()) {
+      if (is_text || cell.empty()) {
         row.push_back(std::nan(""));
       } else if (cell == "inf" || cell == "+inf") {
         row.push_back(std::numeric_limits<double>::infinity());

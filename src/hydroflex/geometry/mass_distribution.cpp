@@ -33,9 +33,10 @@ MassDistribution::MassDistribution(std::vector<MassElement> elements, std::strin
     problems.push_back({source_, 0, 0, "", "expected at least one mass element, found none"});
   for (const MassElement& e : elements_) {
     const std::string name = e.label.empty() ? std::string("element") : e.label;
-    if (!std::isfinite(e.mass) || e.mass <= 0.0)
+    if (!std::isfinite(e.mass) || e.mass <= 0.0) {
       problems.push_back(
           {source_, 0, 0, name, fmt::format("expected a positive finite mass (kg), found {}", e.mass)});
+    }
     if (!e.centre_of_gravity.allFinite())
       problems.push_back({source_, 0, 0, name, "expected a finite centre of gravity, found NaN or infinity"});
     const bool symmetric = (e.inertia - e.inertia.transpose()).norm() <= 1e-12 * (1.0 + e.inertia.norm());
@@ -43,11 +44,12 @@ MassDistribution::MassDistribution(std::vector<MassElement> elements, std::strin
       problems.push_back({source_, 0, 0, name, "expected a finite symmetric inertia tensor"});
     } else {
       const Eigen::Vector3d eigen = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(e.inertia).eigenvalues();
-      if (eigen.minCoeff() < -1e-12 * (1.0 + eigen.cwiseAbs().maxCoeff()))
+      if (eigen.minCoeff() < -1e-12 * (1.0 + eigen.cwiseAbs().maxCoeff())) {
         problems.push_back({source_, 0, 0, name,
                             fmt::format("expected a positive semi-definite inertia tensor (kg m²), found "
                                         "principal values {:.6g}, {:.6g}, {:.6g}",
                                         eigen(0), eigen(1), eigen(2))});
+      }
     }
   }
   if (!problems.empty()) throw core::InputError(std::move(problems));
@@ -158,23 +160,25 @@ std::vector<core::InputProblem> check_against_hydrostatics(const MassDistributio
   const double m = masses.total_mass();
   const double displacement = hydrostatics.displacement_mass;
   const double mass_error = (m - displacement) / displacement;
-  if (std::abs(mass_error) > tolerance)
+  if (std::abs(mass_error) > tolerance) {
     problems.push_back(
         {masses.source(), 0, 0, key_path,
          fmt::format("expected a total mass within {:.3g} % of the displacement ρ∇ = {:.6g} kg of the hull "
                      "at its floating position, found {:.6g} kg ({:+.3g} %)",
                      100.0 * tolerance, displacement, m, 100.0 * mass_error)});
+  }
   const double x_g = masses.centre_of_gravity().x();
   const double x_b = hydrostatics.centre_of_buoyancy.x();
   const double length = hydrostatics.waterline_length;
   const double lever_error = (x_g - x_b) / length;
-  if (std::abs(lever_error) > tolerance)
+  if (std::abs(lever_error) > tolerance) {
     problems.push_back(
         {masses.source(), 0, 0, key_path,
          fmt::format(
              "expected the centre of gravity within {:.3g} % of the waterline length ({:.6g} m) of the "
              "centre of buoyancy x_B = {:.6g} m (no trim moment), found x_G = {:.6g} m ({:+.3g} % of L)",
              100.0 * tolerance, length, x_b, x_g, 100.0 * lever_error)});
+  }
   return problems;
 }
 

@@ -66,12 +66,15 @@ void NonlinearFroudeKrylov::integrate(const std::array<double, 6>& motions, doub
     }
     return p;
   };
-  Vec3 force = Vec3::Zero();
-  Vec3 moment = Vec3::Zero();
-  double area = 0.0;
-  loads.panels.clear();
+  // Panels in parallel (the wave's const calls must be thread-safe), then a serial sum, so that
+  // the result does not depend on the number of threads.
+  const std::vector<geometry::WettedPanel>& wet_panels = wet.panels();
   const std::vector<geometry::QuadraturePoint>& points = wet.points();
-  for (const geometry::WettedPanel& panel : wet.panels()) {
+  loads.panels.resize(wet_panels.size());
+  const auto count = static_cast<std::ptrdiff_t>(wet_panels.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
+    const geometry::WettedPanel& panel = wet_panels[static_cast<std::size_t>(i)];
     const Vec3 centroid = pose.apply(panel.centroid);
     Vec3 panel_force = Vec3::Zero();
     Vec3 panel_moment = Vec3::Zero();  // about the centroid
@@ -81,11 +84,16 @@ void NonlinearFroudeKrylov::integrate(const std::array<double, 6>& motions, doub
       panel_force += f;
       panel_moment += (position - centroid).cross(f);
     }
-    force += panel_force;
-    moment += panel_moment + (centroid - options_.moment_reference).cross(panel_force);
-    area += panel.area;
-    if (options_.panel_loads)
-      loads.panels.push_back({panel.source_panel, centroid, panel_force, panel_moment});
+    loads.panels[static_cast<std::size_t>(i)] = {panel.source_panel, centroid, panel_force, panel_moment};
+  }
+  Vec3 force = Vec3::Zero();
+  Vec3 moment = Vec3::Zero();
+  double area = 0.0;
+  for (std::size_t i = 0; i < wet_panels.size(); ++i) {
+    const PanelPressureLoad& p = loads.panels[i];
+    force += p.force;
+    moment += p.moment + (p.centroid - options_.moment_reference).cross(p.force);
+    area += wet_panels[i].area;
   }
   loads.wetted_area = area;
   for (int i = 0; i < 3; ++i) {

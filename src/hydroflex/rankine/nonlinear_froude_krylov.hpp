@@ -15,9 +15,10 @@
 ///
 /// Usage in a time loop: construct once per hull; compute() is const (it changes nothing the
 /// caller can observe; the clipping buffers it reuses are a cache, so one object serves one thread)
-/// and does not allocate once its buffers have grown. With `restoring` and `froude_krylov` the
-/// integral replaces the linear restoring C·q and the linear Froude–Krylov force; the weight of the
-/// body is the caller's (structure/: the mass distribution).
+/// and does not allocate once its buffers have grown. The wetted panels are integrated in parallel
+/// (OpenMP): the IncidentWave's const member functions are called from several threads. With
+/// `restoring` and `froude_krylov` the integral replaces the linear restoring C·q and the linear
+/// Froude–Krylov force; the weight of the body is the caller's (structure/: the mass distribution).
 #pragma once
 
 #include <array>
@@ -45,8 +46,6 @@ struct NonlinearFroudeKrylovOptions {
   /// the wave- and motion-induced part, for a linear problem that assumes the still-water balance.
   bool subtract_still_water = false;
   core::Vec3 moment_reference = core::Vec3::Zero();  ///< the moments are about this ship-frame point, m
-  /// Fill NonlinearFroudeKrylovLoads::panels (the per-panel loads that sectional loads need).
-  bool panel_loads = true;
 };
 
 /// Load of the pressure on the wetted part of one hull panel, posed (ship frame).

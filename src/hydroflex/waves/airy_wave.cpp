@@ -26,11 +26,12 @@ AiryWave::AiryWave(const AiryWaveOptions& options) : options_(options) {
   wavenumber_ = options_.frequency * options_.frequency / options_.gravity;
   encounter_frequency_ =
       options_.frequency - wavenumber_ * options_.forward_speed * std::cos(options_.direction);
+  wavenumber_x_ = wavenumber_ * std::cos(options_.direction);
+  wavenumber_y_ = wavenumber_ * std::sin(options_.direction);
 }
 
 double AiryWave::phase_at(double x, double y, double t) const {
-  return wavenumber_ * (x * std::cos(options_.direction) + y * std::sin(options_.direction)) -
-         encounter_frequency_ * t + options_.phase;
+  return wavenumber_x_ * x + wavenumber_y_ * y - encounter_frequency_ * t + options_.phase;
 }
 
 double AiryWave::elevation(double x, double y, double t) const {

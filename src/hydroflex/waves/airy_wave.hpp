@@ -39,6 +39,8 @@ class AiryWave final : public IncidentWave {
   AiryWaveOptions options_;
   double wavenumber_;
   double encounter_frequency_;
+  double wavenumber_x_ = 0.0;  ///< k cos χ (cached: the phase is evaluated per vertex and quadrature point)
+  double wavenumber_y_ = 0.0;  ///< k sin χ
 };
 
 }  // namespace hydroflex::waves
