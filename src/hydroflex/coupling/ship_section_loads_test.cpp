@@ -156,6 +156,48 @@ TEST(ShipSectionLoads, QuasiStaticWaveHogsUnderTheCrestAndSagsUnderTheTroughByTh
   EXPECT_GT(std::abs(wave_bending_moment(A, kPi)), std::abs(wave_bending_moment(A, 0.0)));
 }
 
+TEST(ShipSectionLoads, AccelerationsFromTheMassMatrixLeaveNoLoadBeyondTheEnds) {
+  // Dynamic equilibrium: with ξ̈ = M⁻¹ (F_FK + F_gravity) (6 × 6 mass matrix about the origin of
+  // the same mass distribution), the loads on the whole barge sum to zero, so a cut forward of the
+  // bow carries nothing. The wave (λ = 3 m, ε = 0.6) gives surge, heave and pitch forcing; the
+  // stations have rotational inertia and sit above the origin, so every term of the inertia
+  // (a = ξ̈_T + α × r and −I α) enters.
+  std::vector<geometry::MassElement> stations = uniform_mass(16).elements();
+  for (auto& e : stations) e.inertia = Eigen::Vector3d(0.2, 0.5, 0.4).asDiagonal();
+  const geometry::MassDistribution masses(stations);
+  waves::AiryWaveOptions w;
+  w.amplitude = 0.05;
+  w.frequency = std::sqrt(kG * 2.0 * kPi / 3.0);
+  w.phase = 0.6;
+  w.gravity = kG;
+  const waves::AiryWave wave(w);
+  rankine::NonlinearFroudeKrylovOptions o;
+  o.density = kRho;
+  o.gravity = kG;
+  const rankine::NonlinearFroudeKrylov pressure(barge(16), o);
+  const rankine::NonlinearFroudeKrylovLoads fk = pressure.compute({}, 0.0, &wave);
+  Eigen::Matrix<double, 6, 1> net;
+  for (int i = 0; i < 6; ++i) net(i) = fk.generalised_force[static_cast<std::size_t>(i)];
+  const double m = masses.total_mass();
+  const Vec3 weight(0.0, 0.0, -m * kG);
+  net.head<3>() += weight;
+  net.tail<3>() += masses.centre_of_gravity().cross(weight);
+  const Eigen::Matrix<double, 6, 1> acceleration = masses.mass_matrix().ldlt().solve(net);
+  ASSERT_GT(std::abs(acceleration(2)), 1e-3);
+  ASSERT_GT(std::abs(acceleration(4)), 1e-3);
+  structure::RigidBodyAcceleration state;
+  for (int i = 0; i < 6; ++i) state.acceleration[static_cast<std::size_t>(i)] = acceleration(i);
+  structure::SectionCuts beyond;
+  beyond.x = {0.5 * kL + 0.1, 0.0};
+  std::vector<structure::PointLoad> loads;
+  to_point_loads(fk, loads);
+  const auto s = structure::RigidBodySectionLoads(masses, beyond, kG).compute(state, loads);
+  // Round-off of sums of loads of the size of the weight (1e-10 relative).
+  EXPECT_NEAR(s[0].force.norm(), 0.0, kRoundOff * m * kG);
+  EXPECT_NEAR(s[0].moment.norm(), 0.0, kRoundOff * m * kG * kL);
+  EXPECT_GT(std::abs(s[1].vertical_bending_moment()), 1.0);  // amidships the barge is loaded
+}
+
 TEST(ShipSectionLoads, StatisticsGiveTheFirstHarmonicAndSignedPeaks) {
   // M(t) = M0 + M1 cos(ωt + φ) + 0.3 M1 cos 2ωt over whole periods: first harmonic M1 e^{iφ};
   // peaks of cos u + 0.3 cos 2u: max 1.3 at u = 0, min −0.71667 at cos u = −5/6 (φ = 0).

@@ -12,11 +12,13 @@ namespace hydroflex::waves {
 
 void AiryWaveOptions::validate() const {
   std::vector<core::InputProblem> problems;
-  if (!(frequency > 0.0))
+  if (!(frequency > 0.0)) {
     problems.push_back(
         {"", 0, 0, "wave.frequency", "expected ω > 0 rad/s, found " + std::to_string(frequency)});
-  if (!(amplitude >= 0.0))
+  }
+  if (!(amplitude >= 0.0)) {
     problems.push_back({"", 0, 0, "wave.amplitude", "expected A ≥ 0 m, found " + std::to_string(amplitude)});
+  }
   if (!(gravity > 0.0)) problems.push_back({"", 0, 0, "gravity", "expected g > 0"});
   if (!problems.empty()) throw core::InputError(std::move(problems));
 }
