@@ -105,6 +105,13 @@ MassDistribution MassDistribution::translated(const Vec3& offset) const {
   return copy;
 }
 
+MassDistribution MassDistribution::in_ship_frame(double waterline_z, Vec3* offset) const {
+  const Vec3 cog = centre_of_gravity();
+  const Vec3 shift(-cog.x(), -cog.y(), -waterline_z);
+  if (offset != nullptr) *offset = shift;
+  return translated(shift);
+}
+
 MassDistribution read_mass_distribution(const std::filesystem::path& csv) {
   const core::NumberTable table = core::read_number_table(csv, {"segment"});
   (void)table.column("segment");  // required: the labels in messages

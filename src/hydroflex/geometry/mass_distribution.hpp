@@ -73,6 +73,11 @@ class MassDistribution {
   /// The same masses in another frame: positions moved by `offset` (e.g. from "x from AP, z from
   /// the base line" to the ship frame of method.md §1: origin on the waterplane below the CoG).
   [[nodiscard]] MassDistribution translated(const Vec3& offset) const;
+  /// The same masses in the ship frame of method.md §1: shifted so that the centre of gravity lies
+  /// at x = y = 0 and the calm waterline (at height `waterline_z` in the current frame, e.g. the
+  /// draft when z is measured from the base line) at z = 0. The shift is returned in `offset` when
+  /// given: apply the same to the hull mesh.
+  [[nodiscard]] MassDistribution in_ship_frame(double waterline_z, Vec3* offset = nullptr) const;
 
  private:
   std::vector<MassElement> elements_;

@@ -90,6 +90,15 @@ TEST(MassDistribution, IsscSegmentFileAddsUpToThePublishedTotals) {
   EXPECT_NEAR(std::copysign(std::sqrt(std::abs(ixz) / m), ixz), -0.11, 5e-3);
   // The S4/S5 joint: S5…S9 forward of it.
   EXPECT_EQ(masses.forward_of(1.90455).num_elements, 5U);
+  // In the ship frame (z from the base line, draft 0.1843 m): G above the origin, the joint moved
+  // with it, the mass matrix about the new origin = the old one about (x_G, 0, T).
+  Vec3 offset;
+  const MassDistribution ship = masses.in_ship_frame(0.1843, &offset);
+  EXPECT_NEAR(ship.centre_of_gravity().x(), 0.0, 1e-12);
+  EXPECT_NEAR(ship.centre_of_gravity().z(), cog.z() - 0.1843, 1e-12);
+  EXPECT_NEAR(ship.elements()[3].x_fore, 1.90455 + offset.x(), 1e-12);
+  EXPECT_NEAR((ship.mass_matrix() - masses.mass_matrix(-offset)).norm(), 0.0,
+              1e-10 * masses.mass_matrix().norm());
 }
 
 TEST(MassDistribution, IsscMassesAgreeWithTheHullHydrostaticsAndAWrongOneIsReported) {
