@@ -11,7 +11,7 @@
 /// through the encounter phase of the IncidentWave). Above z = 0, under a crest, the incident
 /// pressure is stretched (docs/theory/rankine.md §9): `linear` holds p_FK at its z = 0 value, so
 /// that p = ρ g (ζ_I − z) for linear waves; `wheeler` evaluates p_FK at z − ζ_I (Wheeler 1970,
-/// deep water), so that p_FK vanishes nowhere and the total pressure is zero on z = ζ_I.
+/// deep water) for every wetted z, so that the total pressure is zero on z = ζ_I for linear waves.
 ///
 /// Usage in a time loop: construct once per hull; compute() is const (it changes nothing the
 /// caller can observe; the clipping buffers it reuses are a cache, so one object serves one thread)
