@@ -112,16 +112,16 @@ TEST(MassDistribution, IsscMassesAgreeWithTheHullHydrostaticsAndAWrongOneIsRepor
   // Same frame: x from AP in both; the mass file's z (base line) is not used by the check.
   const MassDistribution masses = read_mass_distribution(kIsscMasses);
   EXPECT_TRUE(check_against_hydrostatics(masses, h, "mass_distribution").empty());
-  // S4 doubled: 14 % heavier and x_G moves aft by about 0.6 % of L: only the mass is reported.
+  // Every segment 5 % heavier: the CoG stays, only the mass is reported.
   std::vector<MassElement> heavier = masses.elements();
-  heavier[3].mass *= 2.0;
+  for (MassElement& e : heavier) e.mass *= 1.05;
   const auto problems =
       check_against_hydrostatics(MassDistribution(heavier, "heavy.csv"), h, "mass_distribution");
   ASSERT_EQ(problems.size(), 1U);
   EXPECT_EQ(problems[0].key_path, "mass_distribution");
   EXPECT_EQ(problems[0].file, "heavy.csv");
   EXPECT_NE(problems[0].message.find("displacement"), std::string::npos) << problems[0].message;
-  // All masses moved 10 cm forward: the trim moment is reported (2.3 % of L).
+  // All masses moved 10 cm forward (about 2 % of L): only the trim moment is reported.
   const auto moved =
       check_against_hydrostatics(masses.translated(Vec3(0.1, 0.0, 0.0)), h, "mass_distribution");
   ASSERT_EQ(moved.size(), 1U);
