@@ -10,6 +10,8 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -22,7 +24,11 @@
 #include "hydroflex/cases/rankine_case_input.hpp"
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
+#include "hydroflex/geometry/mass_distribution.hpp"
 #include "hydroflex/io/results_writer.hpp"
+#include "hydroflex/rankine/nonlinear_froude_krylov.hpp"
+#include "hydroflex/waves/airy_wave.hpp"
+#include "hydroflex/waves/ramped_wave.hpp"
 
 namespace hydroflex::cases {
 
@@ -186,10 +192,20 @@ struct HullMassInput {
   std::optional<Vec3> radii_of_gyration;  ///< m; default (0.35 B, 0.25 L, 0.25 L)
 };
 
+/// The `nonlinear:` block (method.md §3.4).
+struct NonlinearInput {
+  bool froude_krylov = false;
+  bool restoring = false;
+  rankine::CrestStretching stretching = rankine::CrestStretching::linear;
+  [[nodiscard]] bool active() const { return froude_krylov || restoring; }
+};
+
 struct HullMotionsInput {
   HullRankineInput rankine;
   std::vector<rankine::RigidDof> dofs;
   HullMassInput mass;
+  std::optional<std::filesystem::path> mass_distribution;  ///< CSV, positions in the hull file frame
+  NonlinearInput nonlinear;
   std::vector<std::pair<rankine::RigidDof, double>> springs;
   std::optional<rankine::DecaySpec> decay;
   HullWavesInput waves;
@@ -205,6 +221,7 @@ struct HullBodyModel {
   double mass = 0.0;
   Vec3 cog = Vec3::Zero();  ///< earth frame relative to the reference point
   Vec3 radii = Vec3::Zero();
+  std::optional<geometry::MassDistribution> distribution;  ///< origin at the reference point
 };
 
 HullBodyModel hull_body_model(const PlacedHullFlow& flow, const HullMotionsInput& in) {
@@ -215,7 +232,18 @@ HullBodyModel hull_body_model(const PlacedHullFlow& flow, const HullMotionsInput
   model.mass = in.mass.mass.value_or(hs.displacement_mass);
   // Centre of gravity in the earth frame (before the shift to the reference point).
   Vec3 g_earth;
-  if (in.mass.cog) {
+  if (in.mass_distribution) {
+    // Positions in the hull file frame, moved with the hull (translation only: no trim, no flip).
+    const geometry::MassDistribution file = geometry::read_mass_distribution(*in.mass_distribution);
+    const Vec3 origin_file = f.to_file_frame(Vec3(flow.reference_x, 0.0, 0.0));
+    model.distribution = file.translated(-origin_file);
+    model.mass = model.distribution->total_mass();
+    const Vec3 g = model.distribution->centre_of_gravity();
+    g_earth = Vec3(g.x() + flow.reference_x, g.y(), g.z());
+    const auto problems = geometry::check_against_hydrostatics(
+        model.distribution->translated(Vec3(flow.reference_x, 0.0, 0.0)), hs, "mass_distribution");
+    if (!problems.empty()) throw core::InputError(problems);
+  } else if (in.mass.cog) {
     g_earth = f.placement.transform().apply(f.hull.transform.to_body_frame(*in.mass.cog));
   } else {
     if (!in.rankine.condition.vcg) {
@@ -254,7 +282,16 @@ HullBodyModel hull_body_model(const PlacedHullFlow& flow, const HullMotionsInput
   model.cog = Vec3(g_earth.x() - flow.reference_x, 0.0, g_earth.z());
   model.radii =
       in.mass.radii_of_gyration.value_or(Vec3(0.35 * hs.waterline_beam, 0.25 * length, 0.25 * length));
-  model.body.mass = rankine::rigid_mass_matrix(model.mass, model.cog, model.radii);
+  if (model.distribution) {
+    model.body.mass = model.distribution->mass_matrix();
+    const Eigen::Matrix3d inertia = model.body.mass.bottomRightCorner(3, 3) -
+                                    model.mass * (model.cog.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                                  model.cog * model.cog.transpose());
+    model.radii = Vec3(std::sqrt(inertia(0, 0) / model.mass), std::sqrt(inertia(1, 1) / model.mass),
+                       std::sqrt(inertia(2, 2) / model.mass));
+  } else {
+    model.body.mass = rankine::rigid_mass_matrix(model.mass, model.cog, model.radii);
+  }
   // Restoring about the reference point with the weight at the centre of gravity.
   geometry::HydrostaticsInput hin = in.rankine.water;
   hin.reference_x = flow.reference_x;
@@ -298,6 +335,43 @@ class HullMotionsRun final : public PreparedRun {
     }
     options.dofs = input_.dofs;
     options.body = model.body;
+    // Weakly nonlinear Froude–Krylov and restoring on the full hull up to the deck, plus the weight
+    // at the displaced centre of gravity; the incident wave ramped as the flow's.
+    std::unique_ptr<rankine::NonlinearFroudeKrylov> nonlinear;
+    std::vector<waves::AiryWave> incident;
+    if (input_.nonlinear.active()) {
+      rankine::NonlinearFroudeKrylovOptions nl;
+      nl.density = input_.rankine.water.density;
+      nl.gravity = gravity;
+      nl.froude_krylov = input_.nonlinear.froude_krylov;
+      nl.restoring = input_.nonlinear.restoring;
+      nl.stretching = input_.nonlinear.stretching;
+      nonlinear = std::make_unique<rankine::NonlinearFroudeKrylov>(
+          flow.floating.placed.translated(Vec3(-flow.reference_x, 0.0, 0.0)), nl);
+      for (const double w : options.frequencies)
+        incident.emplace_back(
+            waves::AiryWaveOptions{options.amplitude, w, options.heading, 0.0, 0.0, gravity});
+      const double weight = model.mass * gravity;
+      const Vec3 cog = model.cog;
+      const double ramp_periods = options.ramp_periods;
+      options.nonlinear_load = [&nonlinear, &incident, weight, cog, ramp_periods](
+                                   Eigen::Index frequency, double time, const core::VectorX& q) {
+        const std::array<double, 6> motions{q[0], q[1], q[2], q[3], q[4], q[5]};
+        std::optional<waves::RampedWave> wave;
+        if (frequency >= 0) {
+          const auto& base = incident[static_cast<std::size_t>(frequency)];
+          wave.emplace(base, ramp_periods * 2.0 * core::kPi / base.options().frequency);
+        }
+        const auto loads = nonlinear->compute(motions, time, wave ? &*wave : nullptr);
+        core::VectorX f(6);
+        for (std::size_t k = 0; k < 6; ++k) f[static_cast<Eigen::Index>(k)] = loads.generalised_force[k];
+        const Vec3 g = geometry::RigidTransform::from_motions(motions).apply(cog);
+        const Vec3 force(0.0, 0.0, -weight);
+        f.segment<3>(0) += force;
+        f.segment<3>(3) += g.cross(force);
+        return f;
+      };
+    }
     spdlog::info("motions: hull {}, L = {:.4g} m, {} body + {} free-surface panels (half), dt = {:.4g} s, {}",
                  flow.floating.hull.mesh.name(), flow.setup.waterline_length, flow.setup.body.size(),
                  flow.setup.free_surface.size(), options.time_step,
@@ -313,6 +387,8 @@ class HullMotionsRun final : public PreparedRun {
                                                                      : "motions: hull in regular waves"});
     const std::vector<double> omega(result.frequencies.data(),
                                     result.frequencies.data() + result.frequencies.size());
+    writer.add_dimension("axis", 3);  // before the first time step of write_motion_results
+    writer.add_labels("axis", {"x", "y", "z"});
     write_motion_results(
         writer, result,
         input_.decay ? std::vector<FrequencyAxis>{} : hull_axes(omega, flow.setup.waterline_length, gravity));
@@ -334,8 +410,6 @@ class HullMotionsRun final : public PreparedRun {
                           scaled);
     }
     writer.add_variable({"mass", {}, "kg", "mass of the hull"}, {model.mass});
-    writer.add_dimension("axis", 3);
-    writer.add_labels("axis", {"x", "y", "z"});
     writer.add_variable(
         {"radii_of_gyration", {"axis"}, "m", "radii of gyration about x, y, z through the centre of gravity"},
         {model.radii.x(), model.radii.y(), model.radii.z()});
@@ -438,6 +512,22 @@ std::unique_ptr<PreparedRun> prepare_hull_motions(io::CaseDocument& doc, io::Cas
   in.case_file = doc.display_name();
   in.rankine = read_hull_rankine_input(doc, root);
   in.dofs = read_rankine_dofs(root, {rankine::RigidDof::heave, rankine::RigidDof::pitch});
+  in.mass_distribution = root.optional_file("mass_distribution");
+  if (in.mass_distribution && root.has("mass"))
+    root.problem("mass",
+                 "give either `mass:` or `mass_distribution:` (a CSV of segments or stations), not both");
+  auto nonlinear = root.section("nonlinear");
+  in.nonlinear.froude_krylov = nonlinear.boolean("froude_krylov", false);
+  in.nonlinear.restoring = nonlinear.boolean("restoring", false);
+  in.nonlinear.stretching = nonlinear.choice("stretching", {"linear", "wheeler"}, "linear") == "wheeler"
+                                ? rankine::CrestStretching::wheeler
+                                : rankine::CrestStretching::linear;
+  if (in.nonlinear.froude_krylov != in.nonlinear.restoring)
+    nonlinear.problem(
+        "froude_krylov",
+        "expected `froude_krylov` and `restoring` both true (the weakly nonlinear integral over the "
+        "instantaneous wetted hull) or both false (linear)");
+  nonlinear.finish();
   auto mass = root.section("mass");
   in.mass_line = mass.line();
   in.mass.mass = mass.optional_number("mass", io::NumberRange::positive(), "kg");

@@ -12,9 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "hydroflex/cases/case_kind.hpp"
 #include "hydroflex/cases/radiation_hull.hpp"
 #include "hydroflex/cases/sphere_hull_fixture.hpp"
+#include "hydroflex/core/error.hpp"
 #include "hydroflex/core/number_table.hpp"
+#include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/rankine/diffraction_solver.hpp"
 #include "hydroflex/rankine/motion_solver.hpp"
 
@@ -113,6 +116,74 @@ TEST(HullWaves, FloatingSphereHeaveRaoThroughTheShipPathMatchesHulme) {
                 got, expected, 100 * (got / expected - 1));
     EXPECT_NEAR(got / expected, 1.0, 0.05) << "ka " << ka[w];
   }
+}
+
+/// A Wigley hull (L = 1 m) in head seas on a coarse ship-path mesh; `extra` adds keys.
+std::string wigley_motions_case(const std::string& extra) {
+  return R"(case: motions
+hull: {wigley: {form: classic, length: 1.0, beam: 0.1, draft: 0.0625, freeboard: 0.0625, stations: 40, rows: 8}}
+condition: {draft: 0.0625, vcg: 0.0}
+water: {density: 1000.0}
+dofs: [heave, pitch]
+panels: {stations: 24, girth: 6}
+free_surface: {upstream_lengths: 2.0, downstream_lengths: 2.0, side_lengths: 2.0, damping_lengths: 1.0,
+               panels_per_length: 12, num_side: 12}
+waves: {amplitude: 0.0005, heading_deg: 180, wavelength_ratios: [1.25], ramp_periods: 6}
+)" + extra;
+}
+
+std::vector<double> run_raos(const std::string& text, const std::string& directory) {
+  auto doc = io::CaseDocument::parse(text, "hull_motions.yaml", HYDROFLEX_TEST_BINARY_DIR);
+  auto run = prepare_case(doc);
+  const auto out = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / directory;
+  std::filesystem::remove_all(out);
+  (void)run->run(RunContext{out, 0, core::Verbosity::quiet, "hull_motions.yaml"});
+  io::ResultsFile file(out / "results.nc");
+  return file.values("rao_nondimensional");
+}
+
+std::string problems_of(const std::string& text) {
+  auto doc = io::CaseDocument::parse(text, "hull_motions.yaml", HYDROFLEX_TEST_BINARY_DIR);
+  try {
+    auto run = prepare_case(doc);
+    (void)run->run(RunContext{std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / "hull_bad_out", 0,
+                              core::Verbosity::quiet, "hull_motions.yaml"});
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Consistency of the weakly nonlinear option: at a wave amplitude of 0.05 % of L the integral of
+// the incident and hydrostatic pressure over the instantaneous wetted hull (the full hull mesh up to
+// the deck, 3-point rule) must reproduce the linear Froude–Krylov force and restoring (section-cut
+// mean surface, centroid rule, hydrostatics of the same hull): the nonlinear part is O(A/T) = 0.8 %
+// of the linear one, and the two meshes' quadratures of the same integrals differ by O(h²). Bound
+// 2 % (sum of the two).
+TEST(HullWaves, WeaklyNonlinearLoadsReproduceTheLinearRaoAtSmallAmplitude) {
+  const auto linear = run_raos(wigley_motions_case(""), "hull_motions_linear");
+  const auto nonlinear = run_raos(wigley_motions_case("nonlinear: {froude_krylov: true, restoring: true}\n"),
+                                  "hull_motions_nonlinear");
+  ASSERT_EQ(linear.size(), 2U);
+  ASSERT_EQ(nonlinear.size(), 2U);
+  std::printf(
+      "Wigley lambda/L 1.25: heave/A linear %.5f nonlinear %.5f (%+.2f %%), pitch/kA %.5f %.5f (%+.2f %%)\n",
+      linear[0], nonlinear[0], 100 * (nonlinear[0] / linear[0] - 1), linear[1], nonlinear[1],
+      100 * (nonlinear[1] / linear[1] - 1));
+  EXPECT_NEAR(nonlinear[0] / linear[0], 1.0, 0.02);
+  EXPECT_NEAR(nonlinear[1] / linear[1], 1.0, 0.02);
+}
+
+TEST(HullWaves, BadHullMotionInputNamesTheKey) {
+  EXPECT_NE(problems_of(wigley_motions_case("mass: {mass: 5.0}\n")).find("mass.mass"), std::string::npos);
+  EXPECT_NE(problems_of(wigley_motions_case("mass: {cog: [0.2, 0.0, 0.0]}\n")).find("mass.cog"),
+            std::string::npos);
+  EXPECT_NE(
+      problems_of(wigley_motions_case("nonlinear: {froude_krylov: true}\n")).find("nonlinear.froude_krylov"),
+      std::string::npos);
+  std::string both_parities = wigley_motions_case("nonlinear: {froude_krylov: true, restoring: true}\n");
+  both_parities.replace(both_parities.find("dofs: [heave, pitch]"), 20, "dofs: [heave, roll]");
+  EXPECT_NE(problems_of(both_parities).find("dofs"), std::string::npos);
 }
 
 }  // namespace

@@ -256,7 +256,7 @@ void warn_unresolved_waves(const HullRankineInput& input, double waterline_lengt
   std::vector<double> unresolved;
   for (const double w : omega) {
     const double wavelength = 2.0 * core::kPi * input.water.gravity / (w * w);
-    if (wavelength < kPanelsPerWave * panel) unresolved.push_back(w);
+    if (wavelength < (1.0 - 1e-9) * kPanelsPerWave * panel) unresolved.push_back(w);
   }
   if (unresolved.empty()) return;
   const double omega_max = std::sqrt(2.0 * core::kPi * input.water.gravity / (kPanelsPerWave * panel));

@@ -94,12 +94,7 @@ void warn_if_beyond_echo(const WaveRunOptions& options, double omega, double dur
   }
 }
 
-RampValue wave_ramp(double time, double ramp_time) {
-  if (!(ramp_time > 0.0) || time >= ramp_time) return {1.0, 0.0};
-  if (time <= 0.0) return {0.0, 0.0};
-  const double s = kPi * time / ramp_time;
-  return {0.5 * (1.0 - std::cos(s)), 0.5 * kPi / ramp_time * std::sin(s)};
-}
+RampValue wave_ramp(double time, double ramp_time) { return waves::half_cosine_ramp(time, ramp_time); }
 
 std::complex<double> harmonic_amplitude(const VectorX& samples, double time_step, double omega,
                                         Eigen::Index first, Eigen::Index last) {

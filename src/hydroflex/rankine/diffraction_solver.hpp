@@ -30,6 +30,7 @@
 #include "hydroflex/rankine/free_surface_marcher.hpp"
 #include "hydroflex/rankine/radiation_solver.hpp"
 #include "hydroflex/rankine/rigid_modes.hpp"
+#include "hydroflex/waves/ramped_wave.hpp"
 
 namespace hydroflex::rankine {
 
@@ -74,11 +75,9 @@ struct WaveRunOptions {
 /// WaveRunOptions::echo_time_constant); `kind` starts the message.
 void warn_if_beyond_echo(const WaveRunOptions& options, double omega, double duration, const char* kind);
 
-/// R(t) and Ṙ(t) of the ramp over `ramp_time` (≤ 0: no ramp).
-struct RampValue {
-  double value = 1.0;
-  double rate = 0.0;
-};
+/// R(t) and Ṙ(t) of the ramp over `ramp_time` (≤ 0: no ramp): waves::half_cosine_ramp, the ramp
+/// of waves::RampedWave.
+using RampValue = waves::RampValue;
 [[nodiscard]] RampValue wave_ramp(double time, double ramp_time);
 
 /// Least-squares fit of samples[i] ≈ a cos ωt_i + b sin ωt_i + c + d·t_i over t_i = first..last (inclusive)

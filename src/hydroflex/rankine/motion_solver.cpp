@@ -62,15 +62,18 @@ DecayAnalysis analyse_decay(const VectorX& record, double time_step, int cycles)
 
 namespace {
 
+/// Right-hand side of the group's equations at the flow's current time for motions q.
+using GroupLoad = std::function<VectorX(const ParityGroupFlow& flow, const VectorX& q)>;
+
 /// Runs one parity group over `steps` steps from q(0) = q0, q̇(0) = 0 with the wave of frequency
 /// index `frequency` (negative: none); fills motion and velocity (group dofs × steps + 1).
-void run_group(ParityGroupFlow& flow, const MatrixX& lhs, const MatrixX& stiffness, Eigen::Index frequency,
+void run_group(ParityGroupFlow& flow, const MatrixX& lhs, const GroupLoad& load, Eigen::Index frequency,
                const VectorX& q0, long long steps, double dt, MatrixX& motion, MatrixX& velocity) {
   const Eigen::PartialPivLU<MatrixX> inertia(lhs);
   flow.start(frequency);
   VectorX q = q0;
   VectorX v = VectorX::Zero(q0.size());
-  VectorX acc = inertia.solve(flow.force() - stiffness * q);
+  VectorX acc = inertia.solve(load(flow, q));
   motion.resize(q0.size(), steps + 1);
   velocity.resize(q0.size(), steps + 1);
   for (long long n = 0;; ++n) {
@@ -80,7 +83,7 @@ void run_group(ParityGroupFlow& flow, const MatrixX& lhs, const MatrixX& stiffne
     const VectorX v_half = v + 0.5 * dt * acc;
     q += dt * v_half;
     flow.step(v_half);
-    acc = inertia.solve(flow.force() - stiffness * q);
+    acc = inertia.solve(load(flow, q));
     v = v_half + 0.5 * dt * acc;
     if (!q.allFinite())
       throw core::NumericalError(
@@ -120,6 +123,11 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
                         options.fore_aft_symmetric ? "z axis" : "centreplane"));
       }
     }
+  }
+  if (options.nonlinear_load && group_dofs_by_parity(options.dofs, options.fore_aft_symmetric).size() > 1) {
+    throw core::InputError("", 0, "dofs",
+                           "the weakly nonlinear loads couple every dof: list dofs of one parity group only "
+                           "(surge, heave, pitch for head and following seas)");
   }
   if (options.decay) {
     bool listed = false;
@@ -191,6 +199,23 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
       }
     }
     const MatrixX lhs = mass + flow.added_mass_infinite();
+    MatrixX springs(ng, ng);
+    for (Eigen::Index a = 0; a < ng; ++a) {
+      for (Eigen::Index b = 0; b < ng; ++b)
+        springs(a, b) =
+            options.body.springs(index[static_cast<std::size_t>(a)], index[static_cast<std::size_t>(b)]);
+    }
+    Eigen::Index frequency_now = -1;
+    const GroupLoad load = [&](const ParityGroupFlow& f, const VectorX& q) -> VectorX {
+      if (!options.nonlinear_load) return f.force() - stiffness * q;
+      VectorX q6 = VectorX::Zero(6);
+      for (Eigen::Index k = 0; k < ng; ++k) q6[index[static_cast<std::size_t>(k)]] = q[k];
+      const VectorX all = options.nonlinear_load(frequency_now, f.time(), q6);
+      HYDROFLEX_VERIFY(all.size() == 6, "nonlinear_load must return 6 generalised forces");
+      VectorX g(ng);
+      for (Eigen::Index k = 0; k < ng; ++k) g[k] = all[index[static_cast<std::size_t>(k)]];
+      return f.force() - f.froude_krylov_force() - springs * q + g;
+    };
     for (Eigen::Index a = 0; a < ng; ++a) {
       for (Eigen::Index b = 0; b < ng; ++b)
         result.added_mass_infinite(group.members[static_cast<std::size_t>(a)],
@@ -207,7 +232,7 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
       }
     };
     if (options.decay) {
-      run_group(flow, lhs, stiffness, -1, q0, stored_steps, options.time_step, motion, velocity);
+      run_group(flow, lhs, load, -1, q0, stored_steps, options.time_step, motion, velocity);
       result.steps += stored_steps;
       store();
     } else {
@@ -216,7 +241,8 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
         const auto s = wave_run_steps(options, omega);
         if (&group == &groups.front())
           warn_if_beyond_echo(options, omega, static_cast<double>(s.steps) * options.time_step, "motions");
-        run_group(flow, lhs, stiffness, w, q0, s.steps, options.time_step, motion, velocity);
+        frequency_now = w;
+        run_group(flow, lhs, load, w, q0, s.steps, options.time_step, motion, velocity);
         result.steps += s.steps;
         for (Eigen::Index k = 0; k < ng; ++k) {
           const auto j = static_cast<std::size_t>(group.members[static_cast<std::size_t>(k)]);

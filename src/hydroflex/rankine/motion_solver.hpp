@@ -21,6 +21,7 @@
 /// held fixed.
 #pragma once
 
+#include <functional>
 #include <optional>
 
 #include "hydroflex/rankine/diffraction_solver.hpp"
@@ -55,6 +56,13 @@ struct MotionOptions : WaveRunOptions {
   RigidBodyModel body;
   /// Free decay instead of the regular-wave runs at `frequencies`.
   std::optional<DecaySpec> decay;
+  /// Weakly nonlinear Froude–Krylov, restoring and weight (method.md §3.4; e.g. NonlinearFroudeKrylov
+  /// plus the weight at the displaced centre of gravity): when set it is called with the frequency
+  /// index (−1 for a decay), t and the six motions (dofs that are not free are 0) and returns the
+  /// six generalised forces (N, N m, about the origin) that **replace** the flow's linear
+  /// Froude–Krylov force and the linear restoring −C q (the springs stay). The free dofs must then
+  /// form one parity group (the nonlinear load couples them all).
+  std::function<VectorX(Eigen::Index frequency, double time, const VectorX& motions)> nonlinear_load;
 };
 
 struct MotionResult {
