@@ -29,7 +29,8 @@ def open_results(path):
 
 def variable_groups(ds):
     """Group variables for plotting: a variable whose name is another's name plus `_suffix`
-    joins that variable's group (vertical_force, vertical_force_impact, … → one plot).
+    joins that variable's group (vertical_force, vertical_force_impact, … → one plot) when both
+    have the same dimensions and units (max_pressure_girth in m stays apart from max_pressure in Pa).
 
     Returns a list of (group name, [variable names]) in file order; only variables with data.
     Label coordinates (string variables) are left out.
@@ -40,7 +41,8 @@ def variable_groups(ds):
     for name in names:
         head = None
         for other in names:
-            if other != name and name.startswith(other + "_") and ds[other].dims == ds[name].dims:
+            if (other != name and name.startswith(other + "_") and ds[other].dims == ds[name].dims
+                    and ds[other].attrs.get("units") == ds[name].attrs.get("units")):
                 if head is None or len(other) < len(head):
                     head = other
         key = head if head is not None else name
