@@ -34,6 +34,11 @@ class BeamModesRun final : public PreparedRun {
     const std::size_t num_nodes = beam.num_nodes();
     writer.add_dimension("mode", num_modes);
     writer.add_labels("mode", modes.kinds);
+    writer.add_string_variable({"mode_kind",
+                                {"mode"},
+                                "",
+                                "kind of the dry mode: rigid_<dof> or <family>_<n>node (docs/user/beam.md)"},
+                               modes.kinds);
     writer.add_dimension("node", num_nodes);
     writer.add_dimension("dof", structure::kDofsPerNode);
     std::vector<std::string> dofs;

@@ -2,8 +2,8 @@
 /// `case: beam_modes` (docs/user/beam.md): dry modes of a hull-girder beam. Writes results.nc:
 ///
 ///   dimensions  mode, node, dof (7: u v w theta_x theta_y theta_z warping), family (4)
-///   mode        string labels = the mode kind ("rigid_heave", "vertical_bending_2node", …):
-///               the `mode` coordinate *is* mode_kind(mode)
+///   mode        string labels = the mode kind ("rigid_heave", "vertical_bending_2node", …)
+///   mode_kind(mode)              the same kinds as a string variable of its own
 ///   dof         string labels of the nodal DOFs
 ///   natural_frequency(mode)      Hz
 ///   mode_shape(mode, node, dof)  mass-normalised (φᵀMφ = 1), zeros where not modelled/restrained

@@ -44,6 +44,10 @@ TEST(BeamModesCase, UniformExampleWritesNamedModesMatchingEulerBernoulli) {
   EXPECT_EQ(labels[1], "rigid_pitch");
   EXPECT_EQ(labels[2], "vertical_bending_2node");
   EXPECT_EQ(labels[3], "vertical_bending_3node");
+  // mode_kind(mode), the interface named by the structure issue, holds the same kinds.
+  EXPECT_EQ(results.shape("mode_kind"), (std::vector<std::size_t>{10}));
+  EXPECT_EQ(results.labels("mode_kind"), labels);
+  EXPECT_NE(results.variable_attribute("mode_kind", "long_name").find("kind"), std::string::npos);
   const auto f = results.values("natural_frequency");
   EXPECT_EQ(results.variable_attribute("natural_frequency", "units"), "Hz");
   // Euler–Bernoulli 2-node: (4.730041)² / L² √(EI/m) / 2π = 3.560836 Hz. Shear (s = 1e-4) and rotary

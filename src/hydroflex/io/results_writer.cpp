@@ -99,6 +99,15 @@ void ResultsWriter::add_labels(const std::string& dimension, const std::vector<s
   labels_[dimension] = labels;
 }
 
+void ResultsWriter::add_string_variable(const VariableSpec& spec, const std::vector<std::string>& values) {
+  HYDROFLEX_VERIFY(spec.dimensions.size() == 1 && spec.dimensions.front() != "time",
+                   "string variable " << spec.name << " needs exactly one fixed dimension");
+  HYDROFLEX_VERIFY(dimension_size(spec.dimensions.front()) == values.size(),
+                   "string variable " << spec.name << " expects " << dimension_size(spec.dimensions.front())
+                                      << " values, got " << values.size());
+  string_variables_.push_back(StringVariable{spec, values});
+}
+
 void ResultsWriter::add_variable(const VariableSpec& spec, std::vector<double> values) {
   std::size_t expected = 1;
   for (const auto& d : spec.dimensions) {
@@ -317,6 +326,14 @@ void ResultsWriter::write_file(const std::string& status,
       check_nc(nc_def_var(ncid, dim.c_str(), NC_STRING, 1, &d, &id), "defining labels " + dim, part);
       label_vars[dim] = id;
     }
+    std::vector<int> string_ids;
+    for (const auto& v : string_variables_) {
+      int id = -1;
+      const int d = dim_ids.at(v.spec.dimensions.front());
+      check_nc(nc_def_var(ncid, v.spec.name.c_str(), NC_STRING, 1, &d, &id), "defining " + v.spec.name, part);
+      put_text_attribute(ncid, id, "long_name", v.spec.long_name, part);
+      string_ids.push_back(id);
+    }
     const auto define = [&](const VariableSpec& spec) {
       std::vector<int> dims;
       for (const auto& d : spec.dimensions) dims.push_back(dim_ids.at(d));
@@ -358,6 +375,14 @@ void ResultsWriter::write_file(const std::string& status,
       for (const auto& l : labels) pointers.push_back(l.c_str());
       if (!pointers.empty()) {
         check_nc(nc_put_var_string(ncid, label_vars.at(dim), pointers.data()), "writing labels " + dim, part);
+      }
+    }
+    for (std::size_t i = 0; i < string_variables_.size(); ++i) {
+      std::vector<const char*> pointers;
+      for (const auto& text : string_variables_[i].values) pointers.push_back(text.c_str());
+      if (!pointers.empty()) {
+        check_nc(nc_put_var_string(ncid, string_ids[i], pointers.data()),
+                 "writing " + string_variables_[i].spec.name, part);
       }
     }
     for (std::size_t i = 0; i < statics_.size(); ++i) {

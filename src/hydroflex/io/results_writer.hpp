@@ -80,6 +80,9 @@ class ResultsWriter {
   void add_dimension(const std::string& name, std::size_t size);
   /// String labels of a dimension, stored as a coordinate variable of the same name.
   void add_labels(const std::string& dimension, const std::vector<std::string>& labels);
+  /// A string variable over one fixed dimension that is not the dimension's label coordinate
+  /// (e.g. mode_kind(mode)); spec.units is ignored.
+  void add_string_variable(const VariableSpec& spec, const std::vector<std::string>& values);
   /// A variable without time (coordinates, tables, mode shapes): values in row-major order.
   void add_variable(const VariableSpec& spec, std::vector<double> values);
   /// A time series; spec.dimensions must start with "time".
@@ -128,6 +131,10 @@ class ResultsWriter {
     VariableSpec spec;
     std::vector<double> values;
   };
+  struct StringVariable {
+    VariableSpec spec;
+    std::vector<std::string> values;
+  };
   void write_file(const std::string& status, const std::map<std::string, std::string>& extra_attributes);
   [[nodiscard]] std::size_t dimension_size(const std::string& name) const;
   void open_csv_files();
@@ -141,6 +148,7 @@ class ResultsWriter {
   std::vector<std::pair<std::string, std::size_t>> dimensions_;
   std::map<std::string, std::vector<std::string>> labels_;
   std::vector<StaticVariable> statics_;
+  std::vector<StringVariable> string_variables_;
   std::vector<Series> series_;
   std::vector<double> times_;
   std::map<std::string, std::string> attributes_;
