@@ -17,3 +17,5 @@ panels: {stations: 40, girth: 10}
 free_surface: {upstream_lengths: 3.0, downstream_lengths: 3.0, side_lengths: 3.0, damping_lengths: 1.5,
                panels_per_length: 16, num_side: 24}
 frequencies: [2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 7.0, 8.0]   # rad/s (λ/L ≈ 5.3 … 0.33)
+# NEMOH v3 on two meshes of the same hull (code-to-code reference), drawn by `hydroflex plot`:
+reference: ../../shared/validation/dtc_nemoh_zero_speed.csv

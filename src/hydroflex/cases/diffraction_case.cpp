@@ -30,6 +30,7 @@ struct DiffractionInput {
   WavesInput waves;
   std::string case_file;
   std::string case_text;
+  std::optional<std::string> reference;  // `reference:` table for hydroflex plot
 };
 
 class DiffractionRun final : public PreparedRun {
@@ -57,6 +58,7 @@ class DiffractionRun final : public PreparedRun {
 
     io::ResultsWriter writer(context.output_directory, {"diffraction", input_.case_file, input_.case_text,
                                                         "diffraction: exciting forces in regular waves"});
+    if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
     const auto nw = static_cast<std::size_t>(result.frequencies.size());
     const auto nd = result.dofs.size();
     writer.add_dimension("omega", nw);
@@ -145,6 +147,7 @@ class DiffractionRun final : public PreparedRun {
 std::unique_ptr<PreparedRun> prepare_diffraction(io::CaseDocument& doc, io::CaseNode root) {
   DiffractionInput in;
   in.case_file = doc.display_name();
+  in.reference = read_reference_table(root);
   in.case_text = doc.resolved_text();
   in.rankine = read_rankine_case_input(root, "diffraction");
   if (in.rankine.duration) {

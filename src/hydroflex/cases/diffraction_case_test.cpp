@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "hydroflex/core/error.hpp"
@@ -23,8 +24,16 @@ std::string problems_of(const std::string& text) {
   return "";
 }
 
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+}
+
 TEST(DiffractionCase, CoarseHemisphereRunWritesExcitingForces) {
+  write_text(std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / "diffraction_reference.csv",
+             "# |X3| per unit amplitude\nsource,omega,F3_abs\nmodel,1.0,25000\n");
   const std::string text = R"(case: diffraction
+reference: diffraction_reference.csv
 body: {shape: hemisphere, radius: 1.0}
 dofs: [heave, surge]
 water: {density: 1000.0}
@@ -44,6 +53,10 @@ waves: {amplitude: 0.02, heading_deg: 0.0, ka: [0.3, 1.0], ramp_periods: 2, fit_
   EXPECT_EQ(file.shape("exciting_force_re"), (std::vector<std::size_t>{2, 2}));
   EXPECT_EQ(file.shape("exciting_force_im"), (std::vector<std::size_t>{2, 2}));
   EXPECT_EQ(file.labels("dof"), (std::vector<std::string>{"heave", "surge"}));
+  // The plotter finds the case's reference table through this attribute, from any directory.
+  EXPECT_EQ(
+      file.global_attribute("reference_file"),
+      (std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / "diffraction_reference.csv").lexically_normal());
   const auto ka = file.values("ka");
   EXPECT_NEAR(ka[0], 0.3, 1e-12);
   EXPECT_EQ(file.variable_attribute("exciting_force_magnitude", "units"), "N m-1");
@@ -82,6 +95,27 @@ time: {duration: 10.0}
   EXPECT_NE(problems_of("case: diffraction\nbody: {shape: hemisphere, radius: 1}\nwater: {depth: 10}\n")
                 .find("deep water"),
             std::string::npos);
+}
+
+TEST(DiffractionCase, ReferenceTableIsCheckedOnTheKey) {
+  const std::filesystem::path dir(HYDROFLEX_TEST_BINARY_DIR);
+  const std::string head = "case: diffraction\nbody: {shape: hemisphere, radius: 1}\nreference: ";
+  const std::string missing = problems_of(head + "no_such_table.csv\n");
+  EXPECT_NE(missing.find("reference"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("no_such_table.csv"), std::string::npos) << missing;
+  write_text(dir / "reference_no_frequency.csv", "frequency,F3_abs\n1.0,2.0\n");
+  const std::string no_frequency = problems_of(head + "reference_no_frequency.csv\n");
+  EXPECT_NE(no_frequency.find("expected a frequency column"), std::string::npos) << no_frequency;
+  write_text(dir / "reference_no_quantity.csv", "omega,X3\n1.0,2.0\n");
+  EXPECT_NE(problems_of(head + "reference_no_quantity.csv\n").find("quantity column"), std::string::npos);
+  write_text(dir / "reference_short_row.csv", "# note\nomega,F3_abs\n1.0,2.0\n2.0\n");
+  const std::string short_row = problems_of(head + "reference_short_row.csv\n");
+  EXPECT_NE(short_row.find("line 4: expected 2 cells"), std::string::npos) << short_row;
+  write_text(dir / "reference_bad_omega.csv", "omega,F3_abs\n-1.0,2.0\n");
+  EXPECT_NE(problems_of(head + "reference_bad_omega.csv\n").find("positive number in column omega"),
+            std::string::npos);
+  write_text(dir / "reference_good.csv", "mesh,omega_rad_s,F3_head_abs,RAO3\nfine,1.0,2.0,0.9\n");
+  EXPECT_EQ(problems_of(head + "reference_good.csv\n"), "");
 }
 
 }  // namespace

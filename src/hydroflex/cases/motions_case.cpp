@@ -37,6 +37,7 @@ struct MotionsInput {
   WavesInput waves;
   std::string case_file;
   std::string case_text;
+  std::optional<std::string> reference;  // `reference:` table for hydroflex plot
 };
 
 class MotionsRun final : public PreparedRun {
@@ -84,6 +85,7 @@ class MotionsRun final : public PreparedRun {
     io::ResultsWriter writer(context.output_directory,
                              {"motions", input_.case_file, input_.case_text,
                               input_.decay ? "motions: free decay" : "motions: response in regular waves"});
+    if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
     const auto nd = result.dofs.size();
     std::vector<std::string> names;
     for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
@@ -189,6 +191,7 @@ Vec3 read_vector(io::CaseNode& node, const char* key, const Vec3& default_value,
 std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode root) {
   MotionsInput in;
   in.case_file = doc.display_name();
+  in.reference = read_reference_table(root);
   in.case_text = doc.resolved_text();
   in.rankine = read_rankine_case_input(root, "motions");
   in.dofs = read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave});

@@ -133,6 +133,7 @@ struct RadiationInput {
   double snapshot_interval = 0.0;  // s; 0: no free-surface snapshots
   std::string case_file;
   std::string case_text;
+  std::optional<std::string> reference;  // `reference:` table for hydroflex plot
 };
 
 class RadiationRun final : public PreparedRun {
@@ -174,6 +175,7 @@ class RadiationRun final : public PreparedRun {
 
     io::ResultsWriter writer(context.output_directory, {"radiation", input_.case_file, input_.case_text,
                                                         "radiation: added mass and damping"});
+    if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
     write_radiation_results(writer, result, {"ka", "deep-water wavenumber times body radius"},
                             input_.settings.radius, input_.gravity);
     const auto nd = result.dofs.size();
@@ -325,6 +327,7 @@ std::unique_ptr<PreparedRun> prepare_radiation(io::CaseDocument& doc, io::CaseNo
   if (root.has("hull")) return prepare_hull_radiation(doc, root);
   RadiationInput in;
   in.case_file = doc.display_name();
+  in.reference = read_reference_table(root);
   in.case_text = doc.resolved_text();
   // body, water, panels, free_surface, time: the keys shared with diffraction and motions.
   const RankineCaseInput common = read_rankine_case_input(root, "radiation");

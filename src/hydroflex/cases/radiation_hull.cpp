@@ -164,6 +164,7 @@ struct HullRadiationInput {
   bool allow_unstable_time_step = false;
   std::string case_file;
   std::string case_text;
+  std::optional<std::string> reference;  // `reference:` table for hydroflex plot
 };
 
 class HullRadiationRun final : public PreparedRun {
@@ -211,6 +212,7 @@ class HullRadiationRun final : public PreparedRun {
     }
     io::ResultsWriter writer(context.output_directory, {"radiation", input_.case_file, input_.case_text,
                                                         "radiation: added mass and damping of a hull"});
+    if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
     write_radiation_results(writer, result, {"kL", "deep-water wavenumber times waterline length"}, length,
                             input_.water.gravity);
     core::RunSummary summary;
@@ -254,6 +256,7 @@ class HullRadiationRun final : public PreparedRun {
 std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::CaseNode root) {
   HullRadiationInput in;
   in.case_file = doc.display_name();
+  in.reference = read_reference_table(root);
   in.case_text = doc.resolved_text();
   if (root.has("body")) root.problem("body", "give either `body:` (built-in shape) or `hull:`, not both");
   in.hull = read_hull_block(root.required_section("hull"));

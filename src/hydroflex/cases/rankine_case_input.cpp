@@ -4,7 +4,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <system_error>
+
+#include "hydroflex/core/number_table.hpp"
 
 namespace hydroflex::cases {
 
@@ -59,6 +68,82 @@ RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind) {
   in.allow_unstable_time_step = time.boolean("allow_unstable_time_step", false);
   time.finish();
   return in;
+}
+
+namespace {
+
+bool is_reference_quantity(const std::string& column) {
+  static const std::regex kQuantity(
+      R"(^([AB][1-6][1-6]|F[1-6](_[A-Za-z0-9]+)?_(abs|phase_deg)|RAO[1-6](_[A-Za-z0-9]+)?)$)");
+  return std::regex_match(column, kQuantity);
+}
+
+/// The first problem of the table, or "" when it is usable.
+std::string reference_table_problem(const std::filesystem::path& path) {
+  constexpr std::uintmax_t kMaxBytes = 64U << 20U;  // a reference table, not a data set
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return "expected a regular file (a CSV table)";
+  if (std::filesystem::file_size(path, ec) > kMaxBytes) return "expected a CSV table of at most 64 MiB";
+  std::ifstream in(path);
+  if (!in) return "cannot open the file for reading";
+  static const std::vector<std::string> kFrequency{"omega", "omega_rad_s", "kL", "lambda_over_L"};
+  std::vector<std::string> header;
+  std::size_t frequency_column = 0;
+  std::size_t rows = 0;
+  std::size_t line_number = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const auto cells = core::split_csv_line(line);
+    if (header.empty()) {
+      header = cells;
+      const auto f = std::find_first_of(header.begin(), header.end(), kFrequency.begin(), kFrequency.end());
+      if (f == header.end()) {
+        return fmt::format(
+            "line {}: expected a frequency column (omega, omega_rad_s, kL or lambda_over_L), "
+            "found columns {}",
+            line_number, fmt::join(header, ", "));
+      }
+      frequency_column = static_cast<std::size_t>(f - header.begin());
+      if (std::none_of(header.begin(), header.end(), is_reference_quantity)) {
+        return fmt::format(
+            "line {}: expected at least one quantity column (Aij, Bij, Fj_abs, Fj_phase_deg, "
+            "RAOj, …), found columns {}",
+            line_number, fmt::join(header, ", "));
+      }
+      continue;
+    }
+    if (cells.size() != header.size()) {
+      return fmt::format("line {}: expected {} cells as in the header, found {}", line_number, header.size(),
+                         cells.size());
+    }
+    const std::string& cell = cells[frequency_column];
+    char* end = nullptr;
+    const double value = std::strtod(cell.c_str(), &end);
+    if (cell.empty() || end != cell.c_str() + cell.size() || !std::isfinite(value) || value <= 0.0) {
+      return fmt::format("line {}: expected a positive number in column {}, found '{}'", line_number,
+                         header[frequency_column], cell);
+    }
+    ++rows;
+  }
+  if (header.empty()) return "expected a header line of column names, found none";
+  if (rows == 0) return "expected at least one row of values below the header, found none";
+  return "";
+}
+
+}  // namespace
+
+std::optional<std::string> read_reference_table(io::CaseNode& root) {
+  const auto path = root.optional_file("reference");
+  if (!path) return std::nullopt;
+  const std::string problem = reference_table_problem(*path);
+  if (!problem.empty()) {
+    root.problem("reference", fmt::format("reference table {}: {}", path->string(), problem));
+    return std::nullopt;
+  }
+  return path->string();
 }
 
 std::vector<rankine::RigidDof> read_rankine_dofs(io::CaseNode& root,

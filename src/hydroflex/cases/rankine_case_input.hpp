@@ -53,6 +53,15 @@ struct RankineCaseSetup {
 };
 [[nodiscard]] RankineCaseSetup make_rankine_setup(const RankineCaseInput& input);
 
+/// The optional `reference:` key of radiation, diffraction and motions: a CSV table that
+/// `hydroflex plot` draws over the results (layout in docs/user/plots.md: a frequency column
+/// omega, omega_rad_s, kL or lambda_over_L, and quantity columns Aij, Bij, Fj[_tag]_abs,
+/// Fj[_tag]_phase_deg, RAOj[_tag], RAOj[_tag]_phase_deg). Checks that the file is readable, has
+/// those columns, that every row has as many cells as the header and that the frequencies are
+/// positive numbers (problems on the key). Returns the absolute path, stored by the kinds as the
+/// results attribute `reference_file`.
+[[nodiscard]] std::optional<std::string> read_reference_table(io::CaseNode& root);
+
 /// ω² a / g of each frequency.
 [[nodiscard]] std::vector<double> ka_of(const std::vector<double>& omega, double radius, double gravity);
 

@@ -11,9 +11,7 @@
 
 namespace hydroflex::core {
 
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells;
   std::stringstream stream(line);
   std::string cell;
@@ -25,8 +23,6 @@ std::vector<std::string> split(const std::string& line) {
   if (!line.empty() && line.back() == ',') cells.emplace_back();
   return cells;
 }
-
-}  // namespace
 
 std::size_t NumberTable::column(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i)
@@ -51,12 +47,12 @@ NumberTable read_number_table(const std::filesystem::path& path) {
     if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#')
       continue;
     if (header) {
-      table.columns = split(line);
+      table.columns = split_csv_line(line);
       header = false;
       continue;
     }
     std::vector<double> row;
-    for (const auto& cell : split(line)) {
+    for (const auto& cell : split_csv_line(line)) {
       if (cell.empty()) {
         row.push_back(std::nan(""));
       } else if (cell == "inf" || cell == "+inf") {

@@ -21,4 +21,8 @@ struct NumberTable {
 
 [[nodiscard]] NumberTable read_number_table(const std::filesystem::path& path);
 
+/// The comma-separated cells of one CSV line, blanks around each cell removed (a trailing comma
+/// gives a last empty cell).
+[[nodiscard]] std::vector<std::string> split_csv_line(const std::string& line);
+
 }  // namespace hydroflex::core
