@@ -2,7 +2,7 @@
 //
 //   hydroflex run CASE.yaml [-o DIR] [--threads N] [-q|-v] [--plot] [--resume]
 //   hydroflex check CASE.yaml
-//   hydroflex plot RESULTS.nc [-o DIR]
+//   hydroflex plot RESULTS.nc [-o DIR] [--nondimensional]
 //   hydroflex --version
 //
 // Exit codes: 0 success, 2 input error, 3 numerical failure, 1 internal error.
@@ -45,7 +45,7 @@ void print_input_error(const hydroflex::core::InputError& error) {
 }
 
 /// Run the Python plotter (Debian's /usr/bin/python3 with matplotlib) on a results file.
-int run_plotter(const fs::path& results, const fs::path& out_dir) {
+int run_plotter(const fs::path& results, const fs::path& out_dir, bool nondimensional = false) {
   const char* python_dir_env = std::getenv("HYDROFLEX_PYTHON_DIR");
   const std::string python_dir = python_dir_env != nullptr ? python_dir_env : HYDROFLEX_PYTHON_DIR;
   const char* python_env = std::getenv("HYDROFLEX_PYTHON");
@@ -59,8 +59,10 @@ int run_plotter(const fs::path& results, const fs::path& out_dir) {
     setenv("MPLBACKEND", "Agg", 1);
     const std::string results_text = results.string();
     const std::string out_text = out_dir.string();
-    std::vector<const char*> argv{python.c_str(),   "-m",   "hydroflex_post.plot", results_text.c_str(), "-o",
-                                  out_text.c_str(), nullptr};
+    std::vector<const char*> argv{python.c_str(),       "-m", "hydroflex_post.plot",
+                                  results_text.c_str(), "-o", out_text.c_str()};
+    if (nondimensional) argv.push_back("--nondimensional");
+    argv.push_back(nullptr);
     execv(python.c_str(), const_cast<char* const*>(argv.data()));  // NOLINT: execv's C signature
     std::fprintf(stderr, "hydroflex: cannot execute %s (install python3-matplotlib: scripts/install-deps)\n",
                  python.c_str());
@@ -111,11 +113,14 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   check->add_option("case", check_case, "Case file (YAML)")->required();
 
   // plot
-  auto* plot = app.add_subcommand("plot", "Draw PNG time-series plots of a results.nc");
+  auto* plot = app.add_subcommand("plot", "Draw PNG plots of a results.nc (docs/user/plots.md)");
   std::string plot_results;
   std::string plot_out;
   plot->add_option("results", plot_results, "results.nc")->required();
   plot->add_option("-o,--output", plot_out, "Directory for the PNG files (default: beside results.nc)");
+  bool plot_nondimensional = false;
+  plot->add_flag("--nondimensional", plot_nondimensional,
+                 "Seakeeping coefficients divided by rho, displaced volume, L and g (docs/user/plots.md)");
 
   // mesh (cases/mesh_export.hpp): every mesh of a case as .vtu, plus the hydrostatics report
   auto* mesh =
@@ -157,7 +162,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
         throw hydroflex::core::InputError(plot_results, 0, "", "results file not found");
       }
       const fs::path out = plot_out.empty() ? results.parent_path() : fs::path(plot_out);
-      return run_plotter(results, out.empty() ? fs::path(".") : out);
+      return run_plotter(results, out.empty() ? fs::path(".") : out, plot_nondimensional);
     }
 
     // run

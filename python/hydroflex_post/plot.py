@@ -832,6 +832,8 @@ def plot_results(path, out_dir, nondimensional=False, messages=None):
         fig.savefig(target, dpi=110, bbox_inches="tight")
         plt.close(fig)
         written.append(target)
+    if not written:
+        notes.append("nothing to plot: the file holds only scalars or labels (the run summary lists them)")
     if messages is not None:
         messages.extend(notes)
     return written
