@@ -79,19 +79,29 @@ def _plot(ax, x, y, units, **kwargs):
 
 
 def _legend(ax, **kwargs):
-    if ax.get_legend_handles_labels()[0]:
-        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, **kwargs)
+    from matplotlib.lines import Line2D
+
+    handles, labels = ax.get_legend_handles_labels()
+    for n, text in ax.__dict__.get("_hydroflex_reference_entries", []):
+        handles.append(Line2D([], [], linestyle="none", marker=MARKERS[n % len(MARKERS)], markersize=4.5,
+                              markerfacecolor="none", color="0.35"))
+        labels.append(text)
+    if handles:
+        ax.legend(handles, labels, fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
+                  **kwargs)
 
 
 class FrequencyAxis:
     """ω, ω√(L/g) or λ/L on the x axis, with the other reading on a secondary axis on top."""
 
-    def __init__(self, ctx, wavelength=False):
+    def __init__(self, ctx, wavelength=False, nondimensional=None):
         self.length = ctx.scales.length
         self.g = ctx.scales.g
+        if nondimensional is None:
+            nondimensional = ctx.nondimensional
         if wavelength and self.length:
             self.mode = "wavelength"
-        elif ctx.nondimensional and self.length:
+        elif nondimensional and self.length:
             self.mode = "nondimensional"
         else:
             self.mode = "omega"
@@ -136,6 +146,23 @@ class FrequencyAxis:
         sec = ax.secondary_xaxis("top", functions=(fwd, inv))
         sec.set_xlabel(top, fontsize=8)
         sec.tick_params(labelsize=7)
+        sec.set_xticks(self._readable_ticks(ax, fwd, inv))
+        sec.xaxis.set_major_formatter(lambda value, _pos: f"{value:g}")
+
+    @staticmethod
+    def _readable_ticks(ax, fwd, inv):
+        """Round values of the secondary scale at least 4 % of the axis width apart."""
+        lo, hi = sorted(ax.get_xlim())
+        values = sorted(float(v) for v in np.atleast_1d(fwd(np.array([lo, hi]))))
+        candidates = [c * 10.0**e for e in range(-2, 3) for c in (1, 1.5, 2, 2.5, 3, 4, 5, 6, 7.5)]
+        inside = [c for c in candidates if values[0] <= c <= values[1]]
+        ticks, last = [], None
+        for c in sorted(inside, key=lambda c: float(inv(np.array([c]))[0])):
+            position = float(inv(np.array([c]))[0])
+            if last is None or position - last >= 0.04 * (hi - lo):
+                ticks.append(c)
+                last = position
+        return ticks
 
 
 def _reference_series(ctx, key):
@@ -152,11 +179,19 @@ def _draw_reference(ctx, ax, axis, key, units, color, divide=None, label_prefix=
         values = np.asarray(series.values, dtype=float)
         if divide is not None:
             values = values / divide(omega)
-        _plot(ax, axis.convert(omega), values, units, linestyle="none", marker=MARKERS[n % len(MARKERS)],
-              markersize=4.5, markerfacecolor="none", color=color,
-              label=f"{label_prefix} {ctx.reference.label}{': ' + series.group if series.group else ''}".strip())
+        line = _plot(ax, axis.convert(omega), values, units, linestyle="none", marker=MARKERS[n % len(MARKERS)],
+                     markersize=4.5, markerfacecolor="none", color=color, label="_reference")
+        line.hydroflex_reference = f"{label_prefix} {ctx.reference.label}: {series.group}".strip()
+        _reference_legend_entry(ax, n, f"{ctx.reference.label}{': ' + series.group if series.group else ''}")
         drawn += 1
     return drawn
+
+
+def _reference_legend_entry(ax, n, text):
+    """One grey marker per reference group in the legend of the panel (the colour is the curve's)."""
+    entries = ax.__dict__.setdefault("_hydroflex_reference_entries", [])
+    if text not in [t for _, t in entries]:
+        entries.append((n, text))
 
 
 # ----------------------------------------------------------------------------------------------
@@ -219,7 +254,7 @@ def _coefficient_figure(ctx, name, letter, quantity):
     dofs_i, dofs_j = _matrix_dofs(ds, da)
     values = np.asarray(da.values, dtype=float)
     base_units = da.attrs.get("units", "")
-    axis = FrequencyAxis(ctx)
+    axis = FrequencyAxis(ctx, nondimensional=_coefficient_scale(ctx, letter, 0) is not None)
     x = axis.convert(ds["omega"].values)
     panels = {p: pairs for p, pairs in _pairs_by_panel(dofs_i, dofs_j).items() if pairs}
     overall = np.nanmax(np.abs(values)) if values.size else 0.0
@@ -313,7 +348,7 @@ def _infinite_frequency_figure(ctx, name):
             title += f"  ({', '.join(left_out)} ≡ 0)"
         ax.set_title(title, fontsize=9, loc="left")
         ax.grid(True, axis="x", alpha=0.3)
-    fig.suptitle(_label(da), fontsize=10)
+    fig.suptitle(da.attrs.get("long_name", name), fontsize=10)
     return fig
 
 
@@ -408,17 +443,17 @@ def _exciting_force_figure(ctx):
     ds, plt = ctx.ds, ctx.plt
     mag, dofs, values, phase = _per_dof_table(ds, "exciting_force_magnitude", "exciting_force_phase")
     fk = np.asarray(ds["froude_krylov_magnitude"].values, dtype=float) if "froude_krylov_magnitude" in ds else None
-    axis = FrequencyAxis(ctx)
+    s = ctx.scales
+    nondim = ctx.nondimensional and s.density is not None and s.displacement_mass is not None and s.length
+    if ctx.nondimensional and not nondim:
+        ctx.note("--nondimensional: exciting forces need ρ, ρ∇ and L, which the results do not all give; SI units")
+    axis = FrequencyAxis(ctx, nondimensional=bool(nondim))
     omega = ds["omega"].values
     x = axis.convert(omega)
     base_units = mag.attrs.get("units", "N m-1")
     trans, rot = _dof_groups(dofs)
     groups = [(0, trans, "forces"), (1, rot, "moments")]
     groups = [g for g in groups if g[1]]
-    s = ctx.scales
-    nondim = ctx.nondimensional and s.density is not None and s.displacement_mass is not None and s.length
-    if ctx.nondimensional and not nondim:
-        ctx.note("--nondimensional: exciting forces need ρ, ρ∇ and L, which the results do not all give; SI units")
     fig, axes = _new_figure(plt, len(groups) + (1 if phase is not None else 0))
     for ax, (power, members, what) in zip(axes, groups):
         units = D.multiply_units(base_units, "m", power)
@@ -686,7 +721,7 @@ def _water_entry_figures(ctx):
     _plot(ax, c, ds["table_penetration"].values, "m", marker=".", label="penetration h(c)")
     _plot(ax, c, ds["table_rise_up"].values, "m", marker=".", linestyle="--", label="rise-up W = f(c) − h(c)")
     ax.set_xlabel(_label(ds["table_contact_half_width"]))
-    ax.set_ylabel("[m]")
+    ax.set_ylabel("height above the keel [m]")
     ax.grid(True, alpha=0.3)
     _legend(ax)
     ax.set_title("Wagner contact-point table", fontsize=10)
@@ -705,6 +740,7 @@ def _time_group_figures(ctx, group, names):
         return []
     time = ds["time"].values
     units = first.attrs.get("units", "")
+    quantity = str(first.attrs.get("long_name", group)).split(",")[0]  # "sensor pressure, total" → the quantity
     if extra:
         dim = extra[0]
         labels = _labels(ds, dim)
@@ -723,14 +759,14 @@ def _time_group_figures(ctx, group, names):
                 width = 1.8 if name == group else 1.2
                 label = da.attrs.get("long_name", name) if len(names) > 1 else None
                 _plot(ax, time, values, da.attrs.get("units", ""), linestyle=style, linewidth=width, label=label)
-            ax.set_ylabel(f"[{D.pretty_units(units)}]")
+            ax.set_ylabel(f"{quantity} [{D.pretty_units(units)}]")
             if labels[row] is not None:
                 ax.set_title(f"{dim} {labels[row]}", fontsize=9, loc="left")
             ax.grid(True, alpha=0.3)
             if len(names) > 1:
                 _legend(ax)
         axes[-1].set_xlabel(_label(ds["time"]))
-        fig.suptitle(_label(first), fontsize=10)
+        fig.suptitle(quantity if len(names) > 1 else _label(first), fontsize=10)
         out.append((group if page_number == 0 else f"{group}_{page_number + 1}", fig))
     return out
 

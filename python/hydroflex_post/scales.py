@@ -8,7 +8,7 @@ Read, first found wins, from
 2. the resolved case in `case_text` (water.density, water.gravity; the built-in hemisphere's
    body.radius a gives L = 2a, the waterline length, and ∇ = 2πa³/3);
 3. the run summary (`summary`: "L = … m, displacement … kg" of the hull radiation run) and the
-   kL coordinate (L = kL·g/ω², the writer's definition).
+   kL or ka coordinate (L = kL·g/ω², the writer's definition; a = ka·g/ω², L = 2a).
 What stays unknown is None; the plots then stay dimensional for the quantities that need it.
 """
 
@@ -109,6 +109,11 @@ def ship_scales(ds):
         kl, omega = ds["kL"].values, ds["omega"].values
         if len(kl) and omega[0] > 0 and kl[0] > 0:
             s.length, src = float(kl[0] * s.g / omega[0] ** 2), "kL·g/ω²"
+    if s.length is None and radius is None and "ka" in ds.variables and "omega" in ds.variables:
+        ka, omega = ds["ka"].values, ds["omega"].values
+        if len(ka) and omega[0] > 0 and ka[0] > 0:
+            radius = float(ka[0] * s.g / omega[0] ** 2)
+            s.length, src = 2.0 * radius, "2a, a = ka·g/ω²"
     if s.length is not None:
         s.notes.append(f"L = {s.length:.4g} m ({src})")
 

@@ -178,7 +178,9 @@ def test_nondimensional_without_scales_falls_back_with_a_message(tmp_path):
     with netCDF4.Dataset(path, "a") as nc:
         nc.delncattr("summary")
     figs, messages = _figures(path, nondimensional=True)
-    assert _data_axes(figs["added_mass"])[0].get_ylabel() == "A_ij [kg]"
+    axes = _data_axes(figs["added_mass"])
+    assert axes[0].get_ylabel() == "A_ij [kg]"
+    assert axes[-1].get_xlabel() == "ω [rad/s]"  # the frequency stays dimensional with the coefficients
     assert any("displaced mass" in m for m in messages)
 
 
@@ -193,8 +195,11 @@ def test_reference_table_drawn_as_markers_on_the_matching_panel(tmp_path):
     markers = [line for ax in axes for line in ax.lines if line.get_linestyle() == "None"]
     assert len(markers) == 6  # A33, A55, A35 × two mesh groups
     rotational = [line for line in axes[2].lines if line.get_linestyle() == "None"]
-    assert {line.get_label() for line in rotational} == {"A55 ref.csv: mesh coarse", "A55 ref.csv: mesh fine"}
+    assert {line.hydroflex_reference for line in rotational} == {"A55 ref.csv: mesh coarse", "A55 ref.csv: mesh fine"}
     np.testing.assert_allclose(rotational[0].get_ydata(), [5100, 5500])
+    # the legend names each row group once, beside the curves
+    legend = [t.get_text() for t in axes[2].get_legend().get_texts()]
+    assert legend == ["A55 pitch", "ref.csv: mesh coarse", "ref.csv: mesh fine"]
     for ax in axes:
         assert len(_units_on(ax)) == 1
 
@@ -332,7 +337,8 @@ def test_water_entry_max_pressure_axis_holds_pascals_only(tmp_path):
         axes = _data_axes(figs[name])
         assert len(axes) == 1 and len(_units_on(axes[0])) == 1
     assert _units_on(_data_axes(figs["max_pressure"])[0]) == {"Pa"}
-    assert _data_axes(figs["max_pressure"])[0].get_ylabel() == "[Pa]"
+    assert _data_axes(figs["max_pressure"])[0].get_ylabel() == "peak pressure over the section [Pa]"
+    assert _data_axes(figs["max_pressure_girth"])[0].get_ylabel() == "girth of the peak pressure [m]"
 
 
 def test_plot_results_writes_pngs_and_main_passes_the_flag(tmp_path):
