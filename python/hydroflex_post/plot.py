@@ -19,6 +19,7 @@ import argparse
 import math
 import os
 import sys
+import textwrap
 
 import numpy as np
 
@@ -224,7 +225,7 @@ def _pair_color(dofs_i, dofs_j, i, j, palette):
 
 
 def _coefficient_scale(ctx, letter, power):
-    """Divisor making A_ij, B_ij or K_ij non-dimensional (ρ∇ L^p, times √(g/L) for B), or None."""
+    """Divisor making A_ij or B_ij non-dimensional (ρ∇ L^p, times √(g/L) for B), or None."""
     s = ctx.scales
     if not ctx.nondimensional:
         return None
@@ -234,8 +235,6 @@ def _coefficient_scale(ctx, letter, power):
     base = s.displacement_mass * s.length**power
     if letter == "B":
         return base * math.sqrt(s.g / s.length)
-    if letter == "K":
-        return base * s.g / s.length
     return base
 
 
@@ -243,9 +242,7 @@ def _nondimensional_name(letter, power):
     length = {0: "", 1: "L", 2: "L²"}[power]
     if letter == "A":
         return f"A_ij/(ρ∇{length})"
-    if letter == "B":
-        return f"B_ij/(ρ∇{length})·√(L/g)"
-    return f"K_ij/(ρ∇{length})·L/g"
+    return f"B_ij/(ρ∇{length})·√(L/g)"
 
 
 def _coefficient_figure(ctx, name, letter, quantity):
@@ -323,9 +320,11 @@ def _infinite_frequency_figure(ctx, name):
     fig, axes = plt.subplots(len(panels), 1, figsize=(8, 0.45 * sum(heights) + 1.2 * len(panels) + 0.6),
                              squeeze=False, layout="constrained", gridspec_kw={"height_ratios": heights})
     axes = [a[0] for a in axes]
+    scaled = False
     for ax, (power, pairs) in zip(axes, panels.items()):
         units = D.multiply_units(base_units, "m", power)
         scale = _coefficient_scale(ctx, "A", power)
+        scaled = scaled or scale is not None
         kept = [(i, j) for i, j in pairs if np.isfinite(values[i, j]) and abs(values[i, j]) > 1e-9 * overall]
         left_out = [D.pair_symbol("A", dofs_i[i], dofs_j[j]) for i, j in pairs if (i, j) not in kept]
         labels = [D.pair_label("A", dofs_i[i], dofs_j[j]).replace(" ", "∞ ", 1) for i, j in kept]
@@ -348,7 +347,7 @@ def _infinite_frequency_figure(ctx, name):
             title += f"  ({', '.join(left_out)} ≡ 0)"
         ax.set_title(title, fontsize=9, loc="left")
         ax.grid(True, axis="x", alpha=0.3)
-    fig.suptitle(da.attrs.get("long_name", name), fontsize=10)
+    fig.suptitle(str(da.attrs.get("long_name", name)) + _scale_text(ctx, scaled), fontsize=10)
     return fig
 
 
@@ -721,7 +720,7 @@ def _water_entry_figures(ctx):
     _plot(ax, c, ds["table_penetration"].values, "m", marker=".", label="penetration h(c)")
     _plot(ax, c, ds["table_rise_up"].values, "m", marker=".", linestyle="--", label="rise-up W = f(c) − h(c)")
     ax.set_xlabel(_label(ds["table_contact_half_width"]))
-    ax.set_ylabel("height above the keel [m]")
+    ax.set_ylabel("h, W [m]")
     ax.grid(True, alpha=0.3)
     _legend(ax)
     ax.set_title("Wagner contact-point table", fontsize=10)
@@ -757,9 +756,13 @@ def _time_group_figures(ctx, group, names):
                 values = values if dim is None else values[:, row]
                 style = "-" if name == group else "--"
                 width = 1.8 if name == group else 1.2
-                label = da.attrs.get("long_name", name) if len(names) > 1 else None
+                label = str(da.attrs.get("long_name", name)) if len(names) > 1 else None
+                if label and label.startswith(quantity + ","):  # "sensor pressure, impact part" → "impact part"
+                    label = label[len(quantity) + 1:].strip()
                 _plot(ax, time, values, da.attrs.get("units", ""), linestyle=style, linewidth=width, label=label)
-            ax.set_ylabel(f"{quantity} [{D.pretty_units(units)}]")
+            # wrapped so that a long name fits beside a short panel
+            ax.set_ylabel(textwrap.fill(f"{quantity} [{D.pretty_units(units)}]", 26 if len(rows) > 1 else 40),
+                          fontsize=9 if len(rows) > 1 else 10)
             if labels[row] is not None:
                 ax.set_title(f"{dim} {labels[row]}", fontsize=9, loc="left")
             ax.grid(True, alpha=0.3)
