@@ -73,9 +73,9 @@ RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind) {
 namespace {
 
 bool is_reference_quantity(const std::string& column) {
-  static const std::regex kQuantity(
+  static const std::regex quantity_pattern(
       R"(^([AB][1-6][1-6]|F[1-6](_[A-Za-z0-9]+)?_(abs|phase_deg)|RAO[1-6](_[A-Za-z0-9]+)?)$)");
-  return std::regex_match(column, kQuantity);
+  return std::regex_match(column, quantity_pattern);
 }
 
 /// The first problem of the table, or "" when it is usable.
@@ -86,7 +86,7 @@ std::string reference_table_problem(const std::filesystem::path& path) {
   if (std::filesystem::file_size(path, ec) > kMaxBytes) return "expected a CSV table of at most 64 MiB";
   std::ifstream in(path);
   if (!in) return "cannot open the file for reading";
-  static const std::vector<std::string> kFrequency{"omega", "omega_rad_s", "kL", "lambda_over_L"};
+  static const std::vector<std::string> frequency_columns{"omega", "omega_rad_s", "kL", "lambda_over_L"};
   std::vector<std::string> header;
   std::size_t frequency_column = 0;
   std::size_t rows = 0;
@@ -99,7 +99,8 @@ std::string reference_table_problem(const std::filesystem::path& path) {
     const auto cells = core::split_csv_line(line);
     if (header.empty()) {
       header = cells;
-      const auto f = std::find_first_of(header.begin(), header.end(), kFrequency.begin(), kFrequency.end());
+      const auto f = std::find_first_of(header.begin(), header.end(), frequency_columns.begin(),
+                                        frequency_columns.end());
       if (f == header.end()) {
         return fmt::format(
             "line {}: expected a frequency column (omega, omega_rad_s, kL or lambda_over_L), "
