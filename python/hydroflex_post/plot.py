@@ -116,14 +116,15 @@ class FrequencyAxis:
                 return omega * np.sqrt(self.length / self.g)
         return omega
 
+    @property
+    def label(self):
+        return {"omega": "ω [rad/s]", "nondimensional": "ω√(L/g) [–]",
+                "wavelength": "λ/L [–]  (deep water, λ = 2πg/ω²)"}[self.mode]
+
     def decorate(self, ax, bottom=True):
-        labels = {
-            "omega": "ω [rad/s]",
-            "nondimensional": "ω√(L/g) [–]",
-            "wavelength": "λ/L [–]  (deep water, λ = 2πg/ω²)",
-        }
+        """The bottom label (when `bottom`) and, for a known L, the other reading on top of `ax`."""
         if bottom:
-            ax.set_xlabel(labels[self.mode])
+            ax.set_xlabel(self.label)
         if not self.length:
             return
         L, g = self.length, self.g
@@ -288,14 +289,9 @@ def _coefficient_figure(ctx, name, letter, quantity):
         ax.grid(True, alpha=0.3)
         _legend(ax)
     axis.decorate(axes[0], bottom=False)
-    axes[-1].set_xlabel(axis_label(axis))
+    axes[-1].set_xlabel(axis.label)
     fig.suptitle(f"{quantity} ({letter}_ij: force i per motion j){_scale_text(ctx, bool(scale))}", fontsize=10)
     return fig
-
-
-def axis_label(axis):
-    return {"omega": "ω [rad/s]", "nondimensional": "ω√(L/g) [–]",
-            "wavelength": "λ/L [–]  (deep water, λ = 2πg/ω²)"}[axis.mode]
 
 
 def _scale_text(ctx, used):
@@ -482,7 +478,7 @@ def _exciting_force_figure(ctx):
         _phase_panel(axes[-1], x, phase, dofs, lambda dof: f"arg X{D.dof_number(dof) or '?'} {dof}",
                      "phase: F_j(t) = A|X_j| cos(ωt + arg X_j), crest at the origin at t = 0")
     axis.decorate(axes[0], bottom=False)
-    axes[-1].set_xlabel(axis_label(axis))
+    axes[-1].set_xlabel(axis.label)
     fig.suptitle("wave exciting forces" + (_scale_text(ctx, True) if nondim else ""), fontsize=10)
     for n in ("exciting_force_magnitude", "exciting_force_phase", "exciting_force_re", "exciting_force_im",
               "froude_krylov_magnitude"):
@@ -523,7 +519,7 @@ def _rao_figure(ctx):
         _phase_panel(axes[-1], x, phase, dofs, str,
                      "phase: q_j(t) = A|ξ_j| cos(ωt + arg ξ_j), crest at the origin at t = 0")
     axis.decorate(axes[0], bottom=False)
-    axes[-1].set_xlabel(axis_label(axis))
+    axes[-1].set_xlabel(axis.label)
     sub = f"\nk = ω²/g; {', '.join(ctx.scales.notes)}" if ctx.scales.notes else "\nk = ω²/g"
     fig.suptitle("motions in regular waves" + sub, fontsize=10)
     for n in ("rao_magnitude", "rao_phase", "rao_re", "rao_im"):
