@@ -121,6 +121,7 @@ void warn_long_waves(const PlacedHullFlow& flow, const HullRankineInput& input,
 }
 
 struct HullDiffractionInput {
+  std::optional<std::string> reference;  ///< `reference:` table for hydroflex plot
   HullRankineInput rankine;
   std::vector<rankine::RigidDof> dofs;
   HullWavesInput waves;
@@ -156,6 +157,7 @@ class HullDiffractionRun final : public PreparedRun {
                               "diffraction: exciting forces on a hull in regular waves"});
     const std::vector<double> omega(result.frequencies.data(),
                                     result.frequencies.data() + result.frequencies.size());
+    if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
     write_diffraction_results(writer, result, hull_axes(omega, flow.setup.waterline_length, gravity));
     write_hull_scalars(writer, flow, omega);
     core::RunSummary summary;
@@ -201,6 +203,7 @@ struct NonlinearInput {
 };
 
 struct HullMotionsInput {
+  std::optional<std::string> reference;  ///< `reference:` table for hydroflex plot
   HullRankineInput rankine;
   std::vector<rankine::RigidDof> dofs;
   HullMassInput mass;
@@ -387,6 +390,7 @@ class HullMotionsRun final : public PreparedRun {
                                                                      : "motions: hull in regular waves"});
     const std::vector<double> omega(result.frequencies.data(),
                                     result.frequencies.data() + result.frequencies.size());
+    if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
     writer.add_dimension("axis", 3);  // before the first time step of write_motion_results
     writer.add_labels("axis", {"x", "y", "z"});
     write_motion_results(
@@ -491,6 +495,7 @@ void write_hull_scalars(io::ResultsWriter& writer, const PlacedHullFlow& flow,
 std::unique_ptr<PreparedRun> prepare_hull_diffraction(io::CaseDocument& doc, io::CaseNode root) {
   HullDiffractionInput in;
   in.case_file = doc.display_name();
+  in.reference = read_reference_table(root);
   in.rankine = read_hull_rankine_input(doc, root);
   if (in.rankine.settings.duration > 0.0) {
     root.problem("time",
@@ -510,6 +515,7 @@ std::unique_ptr<PreparedRun> prepare_hull_diffraction(io::CaseDocument& doc, io:
 std::unique_ptr<PreparedRun> prepare_hull_motions(io::CaseDocument& doc, io::CaseNode root) {
   HullMotionsInput in;
   in.case_file = doc.display_name();
+  in.reference = read_reference_table(root);
   in.rankine = read_hull_rankine_input(doc, root);
   in.dofs = read_rankine_dofs(root, {rankine::RigidDof::heave, rankine::RigidDof::pitch});
   in.mass_distribution = root.optional_file("mass_distribution");

@@ -38,6 +38,7 @@ struct MotionsInput {
   WavesInput waves;
   std::string case_file;
   std::string case_text;
+  std::optional<std::string> reference;  // `reference:` table for hydroflex plot
 };
 
 class MotionsRun final : public PreparedRun {
@@ -85,6 +86,7 @@ class MotionsRun final : public PreparedRun {
     io::ResultsWriter writer(context.output_directory,
                              {"motions", input_.case_file, input_.case_text,
                               input_.decay ? "motions: free decay" : "motions: response in regular waves"});
+    if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
     std::vector<FrequencyAxis> axes;
     if (!input_.decay) {
       axes.push_back({"ka", "deep-water wavenumber times body radius",
@@ -204,6 +206,7 @@ std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode
   if (root.has("hull")) return prepare_hull_motions(doc, root);
   MotionsInput in;
   in.case_file = doc.display_name();
+  in.reference = read_reference_table(root);
   in.case_text = doc.resolved_text();
   in.rankine = read_rankine_case_input(root, "motions");
   in.dofs = read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave});

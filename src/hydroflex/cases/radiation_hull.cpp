@@ -160,6 +160,7 @@ struct HullRadiationInput {
   std::vector<double> frequencies;  // rad/s; empty: kL = 2 … 30
   std::string case_file;
   std::string case_text;
+  std::optional<std::string> reference;  // `reference:` table for hydroflex plot
 };
 
 class HullRadiationRun final : public PreparedRun {
@@ -206,6 +207,7 @@ class HullRadiationRun final : public PreparedRun {
     }
     io::ResultsWriter writer(context.output_directory, {"radiation", input_.case_file, input_.case_text,
                                                         "radiation: added mass and damping of a hull"});
+    if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
     write_radiation_results(writer, result, {"kL", "deep-water wavenumber times waterline length"}, length,
                             water.gravity);
     write_hull_scalars(writer, hull_flow,
@@ -316,6 +318,7 @@ PlacedHullFlow place_hull_flow(const HullRankineInput& input) {
 std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::CaseNode root) {
   HullRadiationInput in;
   in.case_file = doc.display_name();
+  in.reference = read_reference_table(root);
   in.case_text = doc.resolved_text();
   in.rankine = read_hull_rankine_input(doc, root);
   in.dofs =

@@ -11,9 +11,7 @@
 
 namespace hydroflex::core {
 
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells;
   std::stringstream stream(line);
   std::string cell;
@@ -25,8 +23,6 @@ std::vector<std::string> split(const std::string& line) {
   if (!line.empty() && line.back() == ',') cells.emplace_back();
   return cells;
 }
-
-}  // namespace
 
 std::size_t NumberTable::column(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i)
@@ -53,7 +49,7 @@ NumberTable read_number_table(const std::filesystem::path& path,
     if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#')
       continue;
     if (header) {
-      table.columns = split(line);
+      table.columns = split_csv_line(line);
       header = false;
       for (const auto& name : text_columns) {
         std::size_t index = std::string::npos;
@@ -65,7 +61,7 @@ NumberTable read_number_table(const std::filesystem::path& path,
     }
     std::vector<double> row;
     std::vector<std::string> text(text_columns.size());
-    for (const auto& cell : split(line)) {
+    for (const auto& cell : split_csv_line(line)) {
       bool is_text = false;
       for (std::size_t t = 0; t < text_index.size(); ++t) {
         if (text_index[t] == row.size()) {

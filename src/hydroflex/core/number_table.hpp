@@ -27,4 +27,8 @@ struct NumberTable {
 [[nodiscard]] NumberTable read_number_table(const std::filesystem::path& path,
                                             const std::vector<std::string>& text_columns = {});
 
+/// The comma-separated cells of one CSV line, blanks around each cell removed (a trailing comma
+/// gives a last empty cell).
+[[nodiscard]] std::vector<std::string> split_csv_line(const std::string& line);
+
 }  // namespace hydroflex::core
