@@ -44,6 +44,10 @@ hydroflex_require(NETCDF_FOUND "NetCDF-4 C library" "libnetcdf-dev")
 find_package(ZLIB QUIET)
 hydroflex_require(ZLIB_FOUND "zlib" "zlib1g-dev")
 
+# SHA-256 of the input files stored in results.nc (io/results_writer.cpp).
+find_package(OpenSSL QUIET COMPONENTS Crypto)
+hydroflex_require(OPENSSL_FOUND "OpenSSL (libcrypto)" "libssl-dev")
+
 if(HYDROFLEX_BUILD_TESTS)
   find_package(GTest QUIET)
   hydroflex_require(GTest_FOUND "GoogleTest" "libgtest-dev")

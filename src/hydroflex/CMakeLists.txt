@@ -33,7 +33,7 @@ target_compile_definitions(hydroflex_core PUBLIC
   HYDROFLEX_PYTHON="${HYDROFLEX_PYTHON}"
   HYDROFLEX_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")
 if(TARGET hydroflex_io)
-  target_link_libraries(hydroflex_io PRIVATE PkgConfig::NETCDF)
+  target_link_libraries(hydroflex_io PRIVATE PkgConfig::NETCDF OpenSSL::Crypto)
   target_link_libraries(hydroflex_io PUBLIC yaml-cpp)
 endif()
 

@@ -2,15 +2,20 @@
 
 #include <fmt/format.h>
 #include <netcdf.h>
+#include <openssl/evp.h>
 
 #include <algorithm>
+#include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <limits>
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/core/version.hpp"
+#include "hydroflex/io/output_directory.hpp"
 
 namespace hydroflex::io {
 
@@ -25,17 +30,28 @@ std::string utc_now() {
   return buffer;
 }
 
+/// A NetCDF call that failed: a full disk or a refused path is the user's (exit 2), anything else a
+/// bug. NetCDF returns system errors as positive codes; HDF5 failures leave the cause in errno.
 void check_nc(int status, const std::string& what, const std::filesystem::path& path) {
-  if (status != NC_NOERR) {
-    throw core::InternalError(
-        fmt::format("NetCDF error while {} ({}): {}", what, path.string(), nc_strerror(status)));
-  }
+  if (status == NC_NOERR) return;
+  const int error = status > 0 ? status : errno;
+  if (is_user_filesystem_error(error)) throw_filesystem_error(error, what + " (NetCDF)", path);
+  throw core::InternalError(
+      fmt::format("NetCDF error while {} ({}): {}", what, path.string(), nc_strerror(status)));
 }
 
-void put_text_attribute(int ncid, int varid, const std::string& name, const std::string& value,
-                        const std::filesystem::path& path) {
-  check_nc(nc_put_att_text(ncid, varid, name.c_str(), value.size(), value.c_str()),
-           "writing attribute " + name, path);
+void put_attribute(int ncid, int varid, const std::string& name, const ResultsWriter::AttributeValue& value,
+                   const std::filesystem::path& path) {
+  int status = NC_NOERR;
+  if (const auto* text = std::get_if<std::string>(&value)) {
+    status = nc_put_att_text(ncid, varid, name.c_str(), text->size(), text->c_str());
+  } else if (const auto* number = std::get_if<double>(&value)) {
+    status = nc_put_att_double(ncid, varid, name.c_str(), NC_DOUBLE, 1, number);
+  } else {
+    const auto integer = static_cast<long long>(std::get<std::int64_t>(value));
+    status = nc_put_att_longlong(ncid, varid, name.c_str(), NC_INT64, 1, &integer);
+  }
+  check_nc(status, "writing attribute " + name, path);
 }
 
 std::string csv_escape(const std::string& text) {
@@ -45,7 +61,65 @@ std::string csv_escape(const std::string& text) {
   return quoted + "\"";
 }
 
+/// Records per chunk of a record variable: about 64 KiB per chunk, so that a flush rewrites at
+/// most one partly filled chunk per variable and the chunk index stays small.
+std::size_t records_per_chunk(std::size_t values_per_record) {
+  constexpr std::size_t kChunkBytes = 64 * 1024;
+  return std::clamp<std::size_t>(kChunkBytes / (sizeof(double) * std::max<std::size_t>(values_per_record, 1)),
+                                 1, 8192);
+}
+
+/// NetCDF handle closed on every path out of a scope.
+class NcFile {
+ public:
+  NcFile(int ncid, std::filesystem::path path) : ncid_(ncid), path_(std::move(path)) {}
+  NcFile(const NcFile&) = delete;
+  NcFile& operator=(const NcFile&) = delete;
+  NcFile(NcFile&&) = delete;
+  NcFile& operator=(NcFile&&) = delete;
+  ~NcFile() {
+    if (ncid_ >= 0) nc_close(ncid_);
+  }
+  void close() {
+    const int id = ncid_;
+    ncid_ = -1;
+    check_nc(nc_close(id), "closing", path_);
+  }
+  [[nodiscard]] int id() const { return ncid_; }
+
+ private:
+  int ncid_;
+  std::filesystem::path path_;
+};
+
+int variable_id(int ncid, const std::string& name, const std::filesystem::path& path) {
+  int id = -1;
+  check_nc(nc_inq_varid(ncid, name.c_str(), &id), "finding " + name, path);
+  return id;
+}
+
 }  // namespace
+
+std::string sha256_of_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError(path.string(), 0, "", "cannot open the file to compute its SHA-256");
+  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> context(EVP_MD_CTX_new(), &EVP_MD_CTX_free);
+  HYDROFLEX_VERIFY(context && EVP_DigestInit_ex(context.get(), EVP_sha256(), nullptr) == 1,
+                   "OpenSSL SHA-256 initialisation failed");
+  std::vector<char> buffer(1 << 16);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (got > 0) HYDROFLEX_VERIFY(EVP_DigestUpdate(context.get(), buffer.data(), got) == 1, "SHA-256 update");
+  }
+  if (in.bad()) throw core::InputError(path.string(), 0, "", "read error while computing its SHA-256");
+  std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
+  unsigned int length = 0;
+  HYDROFLEX_VERIFY(EVP_DigestFinal_ex(context.get(), digest.data(), &length) == 1, "SHA-256 final");
+  std::string hex;
+  for (unsigned int i = 0; i < length; ++i) hex += fmt::format("{:02x}", digest[i]);
+  return hex;
+}
 
 ResultsWriter::ResultsWriter(const std::filesystem::path& directory, RunMetadata metadata)
     : ResultsWriter(directory, std::move(metadata), Options{}) {}
@@ -53,39 +127,93 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& directory, RunMetadata
 ResultsWriter::ResultsWriter(const std::filesystem::path& directory, RunMetadata metadata, Options options)
     : directory_(directory),
       nc_path_(directory / "results.nc"),
+      shadow_path_(directory / ".results.nc.shadow"),
+      lock_(lock_output_directory(directory)),
       metadata_(std::move(metadata)),
       options_(options),
       start_time_(utc_now()),
-      last_flush_(std::chrono::steady_clock::now()) {
+      started_(std::chrono::steady_clock::now()),
+      last_flush_(started_) {
+  // HDF5 locks files it opens; a viewer holding results.nc open must not stop the run when that
+  // file becomes the shadow (the user's own setting of the variable wins).
+  setenv("HDF5_USE_FILE_LOCKING", "FALSE", 0);  // NOLINT(concurrency-mt-unsafe): before any file is opened
+  records_.push_back(RecordDimension{{"time", {"time"}, "s", "time"}});
+  // sha256sum format ("<hex>  <path>" per line), so that `sha256sum -c` checks the inputs.
+  std::vector<std::filesystem::path> inputs;
+  if (!metadata_.case_file.empty() && std::filesystem::is_regular_file(metadata_.case_file))
+    inputs.emplace_back(metadata_.case_file);
+  for (const auto& file : metadata_.input_files) inputs.push_back(file);
+  for (const auto& file : inputs) input_digests_ += sha256_of_file(file) + "  " + file.string() + "\n";
+  // A shadow left by a killed run is of no use.
   std::error_code ec;
-  std::filesystem::create_directories(directory_, ec);
-  if (ec) {
-    throw core::InputError(directory_.string(), 0, "", "cannot create the output directory: " + ec.message());
-  }
-  // A results.nc left by an earlier run must not look like this run's result: replace it now
+  std::filesystem::remove(shadow_path_, ec);
+  // A results.nc left by an earlier run must not look like this run's result: move it aside now
   // (unless it may be resumed; resume_from_existing() decides).
-  if (!options_.resume) write_file("incomplete", {});
+  if (!options_.resume) {
+    move_earlier_results_aside();
+    write_placeholder();
+  }
 }
 
 ResultsWriter::~ResultsWriter() {
   if (finished_) return;
   try {
-    write_file("incomplete", {});
+    write("incomplete", {});
   } catch (...) {  // a destructor must not throw; the last flushed file stays
   }
+  remove_shadow();
+}
+
+void ResultsWriter::move_earlier_results_aside() {
+  std::error_code ec;
+  if (!std::filesystem::exists(nc_path_, ec)) return;
+  const auto previous = directory_ / "results.previous.nc";
+  std::filesystem::rename(nc_path_, previous, ec);
+  if (ec) throw_filesystem_error(ec.value(), "move the earlier results.nc aside", previous);
+  spdlog::info("the earlier {} is now {}", nc_path_.string(), previous.string());
+}
+
+void ResultsWriter::remove_shadow() noexcept {
+  std::error_code ec;
+  std::filesystem::remove(shadow_path_, ec);
 }
 
 void ResultsWriter::add_dimension(const std::string& name, std::size_t size) {
-  HYDROFLEX_VERIFY(name != "time", "the time dimension is defined by the writer");
-  HYDROFLEX_VERIFY(times_.empty(), "dimensions must be defined before the first step");
+  HYDROFLEX_VERIFY(!materialised_, "dimensions must be defined before the first record");
   for (const auto& [existing, existing_size] : dimensions_) {
     HYDROFLEX_VERIFY(existing != name, "dimension " << name << " defined twice");
   }
+  for (const auto& r : records_)
+    HYDROFLEX_VERIFY(r.coordinate.name != name, "dimension " << name << " defined twice");
   dimensions_.emplace_back(name, size);
 }
 
+void ResultsWriter::add_record_dimension(const VariableSpec& coordinate) {
+  HYDROFLEX_VERIFY(!materialised_, "dimensions must be defined before the first record");
+  HYDROFLEX_VERIFY(coordinate.dimensions == std::vector<std::string>{coordinate.name},
+                   "the coordinate of record dimension " << coordinate.name << " must be " << coordinate.name
+                                                         << "(" << coordinate.name << ")");
+  for (const auto& [existing, size] : dimensions_) {
+    HYDROFLEX_VERIFY(existing != coordinate.name, "dimension " << coordinate.name << " defined twice");
+  }
+  for (const auto& r : records_) {
+    HYDROFLEX_VERIFY(r.coordinate.name != coordinate.name,
+                     "dimension " << coordinate.name << " defined twice");
+  }
+  records_.push_back(RecordDimension{coordinate});
+}
+
+std::size_t ResultsWriter::record_index(const std::string& name) const {
+  for (std::size_t r = 0; r < records_.size(); ++r) {
+    if (records_[r].coordinate.name == name) return r;
+  }
+  throw core::InternalError("'" + name + "' is not a record dimension of the results");
+}
+
 std::size_t ResultsWriter::dimension_size(const std::string& name) const {
-  if (name == "time") return times_.size();
+  for (const auto& r : records_) {
+    if (r.coordinate.name == name) return r.total;
+  }
   for (const auto& [existing, size] : dimensions_) {
     if (existing == name) return size;
   }
@@ -93,6 +221,7 @@ std::size_t ResultsWriter::dimension_size(const std::string& name) const {
 }
 
 void ResultsWriter::add_labels(const std::string& dimension, const std::vector<std::string>& labels) {
+  HYDROFLEX_VERIFY(!materialised_, "labels must be defined before the first record");
   HYDROFLEX_VERIFY(dimension_size(dimension) == labels.size(),
                    "dimension " << dimension << " has " << dimension_size(dimension) << " entries, "
                                 << labels.size() << " labels given");
@@ -100,9 +229,13 @@ void ResultsWriter::add_labels(const std::string& dimension, const std::vector<s
 }
 
 void ResultsWriter::add_variable(const VariableSpec& spec, std::vector<double> values) {
+  HYDROFLEX_VERIFY(!materialised_, "static variable " << spec.name << " defined after the first record");
   std::size_t expected = 1;
   for (const auto& d : spec.dimensions) {
-    HYDROFLEX_VERIFY(d != "time", "static variable " << spec.name << " cannot use the time dimension");
+    for (const auto& r : records_) {
+      HYDROFLEX_VERIFY(d != r.coordinate.name,
+                       "static variable " << spec.name << " cannot use the record dimension " << d);
+    }
     expected *= dimension_size(d);
   }
   HYDROFLEX_VERIFY(values.size() == expected,
@@ -111,11 +244,11 @@ void ResultsWriter::add_variable(const VariableSpec& spec, std::vector<double> v
 }
 
 ResultsWriter::VariableId ResultsWriter::add_time_series(const VariableSpec& spec) {
-  HYDROFLEX_VERIFY(!spec.dimensions.empty() && spec.dimensions.front() == "time",
-                   "time series " << spec.name << " must have 'time' as its first dimension");
-  HYDROFLEX_VERIFY(times_.empty(), "time series must be defined before the first step");
+  HYDROFLEX_VERIFY(!spec.dimensions.empty(), "record series " << spec.name << " has no dimension");
+  HYDROFLEX_VERIFY(!materialised_, "record series must be defined before the first record");
   Series series;
   series.spec = spec;
+  series.record = record_index(spec.dimensions.front());
   for (std::size_t i = 1; i < spec.dimensions.size(); ++i)
     series.values_per_step *= dimension_size(spec.dimensions[i]);
   series.current.assign(series.values_per_step, std::numeric_limits<double>::quiet_NaN());
@@ -126,106 +259,168 @@ ResultsWriter::VariableId ResultsWriter::add_time_series(const VariableSpec& spe
 void ResultsWriter::add_attribute(const std::string& name, const std::string& value) {
   attributes_[name] = value;
 }
+void ResultsWriter::add_number_attribute(const std::string& name, double value) { attributes_[name] = value; }
+void ResultsWriter::add_integer_attribute(const std::string& name, std::int64_t value) {
+  attributes_[name] = value;
+}
+
+std::size_t ResultsWriter::steps() const { return records_.front().total; }
+
+std::size_t ResultsWriter::records(const std::string& dimension) const {
+  return records_[record_index(dimension)].total;
+}
 
 void ResultsWriter::open_csv_files() {
   csv_opened_ = true;
   if (!options_.write_csv) return;
-  bool any_scalar = false;
-  for (const auto& s : series_) any_scalar = any_scalar || s.spec.dimensions.size() == 1;
-  if (any_scalar) {
-    scalar_csv_ = std::make_unique<std::ofstream>(directory_ / "time_series.csv");
-    *scalar_csv_ << "time [s]";
+  for (std::size_t r = 0; r < records_.size(); ++r) {
+    auto& record = records_[r];
+    bool any_scalar = false;
+    for (const auto& s : series_) any_scalar = any_scalar || (s.record == r && s.spec.dimensions.size() == 1);
+    if (!any_scalar) continue;
+    const auto& name = record.coordinate.name;
+    record.scalar_csv = std::make_unique<std::ofstream>(directory_ / (name + "_series.csv"));
+    *record.scalar_csv << csv_escape(name + " [" + record.coordinate.units + "]");
     for (const auto& s : series_) {
-      if (s.spec.dimensions.size() == 1)
-        *scalar_csv_ << ',' << csv_escape(s.spec.name + " [" + s.spec.units + "]");
+      if (s.record == r && s.spec.dimensions.size() == 1)
+        *record.scalar_csv << ',' << csv_escape(s.spec.name + " [" + s.spec.units + "]");
     }
-    *scalar_csv_ << '\n';
+    *record.scalar_csv << '\n';
   }
   for (auto& s : series_) {
-    if (s.spec.dimensions.size() != 2) continue;  // 3-D and higher series are in results.nc only
+    if (s.spec.dimensions.size() < 2) continue;
     s.csv = std::make_unique<std::ofstream>(directory_ / (s.spec.name + ".csv"));
-    const auto& dim = s.spec.dimensions[1];
-    const auto labels = labels_.find(dim);
-    *s.csv << "time [s]";
-    for (std::size_t j = 0; j < s.values_per_step; ++j) {
-      const std::string column = labels != labels_.end() ? labels->second[j] : dim + "_" + std::to_string(j);
-      *s.csv << ',' << csv_escape(fmt::format("{} {} [{}]", s.spec.name, column, s.spec.units));
+    const auto& coordinate = records_[s.record].coordinate;
+    *s.csv << csv_escape(coordinate.name + " [" + coordinate.units + "]");
+    // One column per combination of the inner dimensions' entries (labels where there are any),
+    // joined by ':' (e.g. "added_mass surge:heave [kg]").
+    std::vector<std::string> columns{""};
+    for (std::size_t d = 1; d < s.spec.dimensions.size(); ++d) {
+      const auto& dim = s.spec.dimensions[d];
+      const auto labels = labels_.find(dim);
+      std::vector<std::string> next;
+      for (const auto& prefix : columns) {
+        for (std::size_t j = 0; j < dimension_size(dim); ++j) {
+          const std::string entry =
+              labels != labels_.end() ? labels->second[j] : dim + "_" + std::to_string(j);
+          next.push_back(prefix.empty() ? entry : prefix + ":" + entry);
+        }
+      }
+      columns = std::move(next);
     }
+    for (const auto& column : columns)
+      *s.csv << ',' << csv_escape(fmt::format("{} {} [{}]", s.spec.name, column, s.spec.units));
     *s.csv << '\n';
   }
 }
 
-void ResultsWriter::begin_step(double time) {
-  HYDROFLEX_VERIFY(!in_step_, "begin_step called twice without end_step");
-  HYDROFLEX_VERIFY(!finished_, "step after finish()");
+void ResultsWriter::begin_record(const std::string& dimension, double coordinate) {
+  HYDROFLEX_VERIFY(!in_record_, "begin_record called twice without end_record");
+  HYDROFLEX_VERIFY(!finished_, "record after finish()");
   if (options_.resume && !resume_checked_) {  // resume asked but never tried: start over cleanly
     resume_checked_ = true;
-    write_file("incomplete", {});
+    move_earlier_results_aside();
   }
+  if (!materialised_) materialise();
   if (!csv_opened_) open_csv_files();
-  in_step_ = true;
-  times_.push_back(time);
-  for (auto& s : series_)
-    std::fill(s.current.begin(), s.current.end(), std::numeric_limits<double>::quiet_NaN());
+  open_record_ = record_index(dimension);
+  in_record_ = true;
+  auto& record = records_[open_record_];
+  record.buffered.push_back(coordinate);
+  for (auto& s : series_) {
+    if (s.record == open_record_)
+      std::fill(s.current.begin(), s.current.end(), std::numeric_limits<double>::quiet_NaN());
+  }
 }
 
 void ResultsWriter::set(VariableId id, double value) {
-  HYDROFLEX_VERIFY(in_step_ && id < series_.size() && series_[id].values_per_step == 1,
-                   "set(scalar) outside a step or on a non-scalar series");
+  HYDROFLEX_VERIFY(in_record_ && id < series_.size() && series_[id].values_per_step == 1 &&
+                       series_[id].record == open_record_,
+                   "set(scalar) outside a record of its dimension or on a non-scalar series");
   series_[id].current[0] = value;
 }
 
 void ResultsWriter::set(VariableId id, std::span<const double> values) {
-  HYDROFLEX_VERIFY(in_step_ && id < series_.size(), "set outside a step");
+  HYDROFLEX_VERIFY(in_record_ && id < series_.size() && series_[id].record == open_record_,
+                   "set outside a record of the series' dimension");
   HYDROFLEX_VERIFY(values.size() == series_[id].values_per_step,
                    "series " << series_[id].spec.name << " expects " << series_[id].values_per_step
-                             << " values, got " << values.size());
+                             << " values per record, got " << values.size());
   std::copy(values.begin(), values.end(), series_[id].current.begin());
 }
 
-void ResultsWriter::end_step() {
-  HYDROFLEX_VERIFY(in_step_, "end_step without begin_step");
-  in_step_ = false;
-  for (auto& s : series_) s.data.insert(s.data.end(), s.current.begin(), s.current.end());
-  write_csv_row(times_.size() - 1);
+void ResultsWriter::end_record() {
+  HYDROFLEX_VERIFY(in_record_, "end_record without begin_record");
+  in_record_ = false;
+  auto& record = records_[open_record_];
+  for (auto& s : series_) {
+    if (s.record == open_record_) s.buffered.insert(s.buffered.end(), s.current.begin(), s.current.end());
+  }
+  ++record.total;
+  write_csv_row(open_record_, record.total - 1 - record.base);
   const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count();
-  // Rewriting costs grow with the data: never spend more than ~20 % of the wall time on flushes.
+  // Never spend more than ~20 % of the wall time on flushes, however slow the disk.
   if (since >= std::max(options_.flush_interval_s, 5.0 * last_write_seconds_)) flush();
 }
 
-void ResultsWriter::write_csv_row(std::size_t step) {
-  const double t = times_[step];
-  if (scalar_csv_) *scalar_csv_ << fmt::format("{}", t);
+void ResultsWriter::write_csv_row(std::size_t record_id, std::size_t position) {
+  auto& record = records_[record_id];
+  const double coordinate = record.buffered[position];
+  if (record.scalar_csv) *record.scalar_csv << fmt::format("{}", coordinate);
   for (auto& s : series_) {
-    const double* row = s.data.data() + step * s.values_per_step;
-    if (s.spec.dimensions.size() == 1 && scalar_csv_) *scalar_csv_ << fmt::format(",{}", row[0]);
+    if (s.record != record_id) continue;
+    const double* row = s.buffered.data() + position * s.values_per_step;
+    if (s.spec.dimensions.size() == 1 && record.scalar_csv) *record.scalar_csv << fmt::format(",{}", row[0]);
     if (s.csv) {
-      *s.csv << fmt::format("{}", t);
+      *s.csv << fmt::format("{}", coordinate);
       for (std::size_t j = 0; j < s.values_per_step; ++j) *s.csv << fmt::format(",{}", row[j]);
       *s.csv << '\n';
     }
   }
-  if (scalar_csv_) *scalar_csv_ << '\n';
+  if (record.scalar_csv) *record.scalar_csv << '\n';
+}
+
+void ResultsWriter::flush_csv() {
+  const auto check = [this](std::ofstream& out, const std::string& name) {
+    out.flush();
+    if (!out)
+      throw_filesystem_error(errno != 0 ? errno : EIO, "write the CSV copy " + name, directory_ / name);
+  };
+  for (auto& r : records_) {
+    if (r.scalar_csv) check(*r.scalar_csv, r.coordinate.name + "_series.csv");
+  }
+  for (auto& s : series_) {
+    if (s.csv) check(*s.csv, s.spec.name + ".csv");
+  }
 }
 
 double ResultsWriter::recorded_value(VariableId id, std::size_t step, std::size_t index) const {
-  HYDROFLEX_VERIFY(id < series_.size() && index < series_[id].values_per_step && step < steps(),
-                   "recorded_value out of range");
-  return series_[id].data[step * series_[id].values_per_step + index];
+  HYDROFLEX_VERIFY(id < series_.size() && index < series_[id].values_per_step, "recorded_value out of range");
+  const auto& record = records_[series_[id].record];
+  HYDROFLEX_VERIFY(step >= record.base && step < record.total,
+                   "record " << step << " of " << series_[id].spec.name << " is not in memory");
+  return series_[id].buffered[(step - record.base) * series_[id].values_per_step + index];
+}
+
+double ResultsWriter::recorded_time(std::size_t step) const {
+  const auto& record = records_.front();
+  HYDROFLEX_VERIFY(step >= record.base && step < record.total, "time step " << step << " is not in memory");
+  return record.buffered[step - record.base];
 }
 
 std::size_t ResultsWriter::resume_from_existing() {
-  HYDROFLEX_VERIFY(times_.empty() && !resume_checked_,
+  HYDROFLEX_VERIFY(!materialised_ && !resume_checked_,
                    "resume_from_existing must come before the first step, once");
   resume_checked_ = true;
   const auto start_over = [this](const std::string& why) -> std::size_t {
     if (std::filesystem::exists(nc_path_))
       core::warn("cannot resume from {}: {}; starting over", nc_path_.string(), why);
-    write_file("incomplete", {});
+    move_earlier_results_aside();
+    materialise();
     return 0;
   };
   if (!std::filesystem::exists(nc_path_)) return start_over("no earlier results");
-  std::vector<double> times;
+  std::vector<std::vector<double>> coordinates(records_.size());
   std::vector<std::vector<double>> data(series_.size());
   try {
     ResultsFile earlier(nc_path_);
@@ -234,14 +429,19 @@ std::size_t ResultsWriter::resume_from_existing() {
     }
     const std::string status = earlier.global_attribute("status");
     if (status != "incomplete") return start_over("its status is '" + status + "', not 'incomplete'");
-    times = earlier.values("time");
+    for (std::size_t r = 0; r < records_.size(); ++r) {
+      const auto& name = records_[r].coordinate.name;
+      if (!earlier.has_variable(name)) return start_over("it has no variable " + name);
+      coordinates[r] = earlier.values(name);
+    }
     for (std::size_t i = 0; i < series_.size(); ++i) {
       const auto& spec = series_[i].spec;
       if (!earlier.has_variable(spec.name)) return start_over("it has no variable " + spec.name);
       const auto shape = earlier.shape(spec.name);
       std::size_t per_step = 1;
       for (std::size_t d = 1; d < shape.size(); ++d) per_step *= shape[d];
-      if (shape.size() != spec.dimensions.size() || per_step != series_[i].values_per_step) {
+      if (shape.size() != spec.dimensions.size() || per_step != series_[i].values_per_step ||
+          shape.front() != coordinates[series_[i].record].size()) {
         return start_over("variable " + spec.name + " has another shape");
       }
       data[i] = earlier.values(spec.name);
@@ -249,148 +449,257 @@ std::size_t ResultsWriter::resume_from_existing() {
   } catch (const core::Error& e) {
     return start_over(e.what());
   }
-  times_ = std::move(times);
-  for (std::size_t i = 0; i < series_.size(); ++i) series_[i].data = std::move(data[i]);
+  for (std::size_t r = 0; r < records_.size(); ++r) {
+    records_[r].total = coordinates[r].size();
+    records_[r].buffered = std::move(coordinates[r]);
+  }
+  for (std::size_t i = 0; i < series_.size(); ++i) series_[i].buffered = std::move(data[i]);
   open_csv_files();
-  for (std::size_t step = 0; step < times_.size(); ++step) write_csv_row(step);
-  add_attribute("resumed_at_step", std::to_string(times_.size()));
-  write_file("incomplete", {});
-  spdlog::info("resuming from {} after step {} (t = {} s)", nc_path_.string(), times_.size(),
-               times_.empty() ? 0.0 : times_.back());
-  return times_.size();
+  for (std::size_t r = 0; r < records_.size(); ++r) {
+    for (std::size_t n = 0; n < records_[r].total; ++n) write_csv_row(r, n);
+  }
+  add_integer_attribute("resumed_at_step", static_cast<std::int64_t>(steps()));
+  move_earlier_results_aside();  // the records are in memory; results.previous.nc keeps the old file
+  materialise();
+  write("incomplete", {});
+  spdlog::info("resuming from {} after step {} (t = {} s)", nc_path_.string(), steps(),
+               steps() == 0 ? 0.0 : records_.front().buffered.back());
+  return steps();
 }
 
-void ResultsWriter::flush() { write_file("incomplete", {}); }
+void ResultsWriter::flush() { write("incomplete", {}); }
 
 void ResultsWriter::finish(const core::RunSummary& summary) {
-  HYDROFLEX_VERIFY(!in_step_, "finish inside a step");
-  std::map<std::string, std::string> extra{{"termination", summary.termination},
-                                           {"steps", std::to_string(summary.steps)},
-                                           {"wall_time_s", fmt::format("{:.3f}", summary.wall_time_s)},
-                                           {"warnings", std::to_string(summary.warnings)},
-                                           {"end_time", utc_now()},
-                                           {"summary", summary.brief_report()}};
-  write_file("complete", extra);
+  HYDROFLEX_VERIFY(!in_record_, "finish inside a record");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  write("complete", {{"termination", summary.termination},
+                     {"steps", static_cast<std::int64_t>(summary.steps)},
+                     {"wall_time_s", wall},
+                     {"warnings", static_cast<std::int64_t>(core::warning_count())},
+                     {"end_time", utc_now()},
+                     {"summary", summary.brief_report()}});
   finished_ = true;
+  remove_shadow();
+  verify_final_file("complete");
 }
 
 void ResultsWriter::fail(const std::string& reason) {
-  if (in_step_) {  // drop the half-written step
-    in_step_ = false;
-    times_.pop_back();
+  if (in_record_) {  // drop the half-written record
+    in_record_ = false;
+    records_[open_record_].buffered.pop_back();
   }
-  write_file("failed", {{"termination", reason}, {"end_time", utc_now()}});
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  write("failed", {{"termination", reason},
+                   {"end_time", utc_now()},
+                   {"wall_time_s", wall},
+                   {"warnings", static_cast<std::int64_t>(core::warning_count())}});
   finished_ = true;
+  remove_shadow();
+  verify_final_file("failed");
 }
 
-void ResultsWriter::write_file(const std::string& status,
-                               const std::map<std::string, std::string>& extra_attributes) {
-  const auto started = std::chrono::steady_clock::now();
-  if (scalar_csv_) scalar_csv_->flush();
-  for (auto& s : series_) {
-    if (s.csv) s.csv->flush();
-  }
-  const std::size_t steps = in_step_ ? times_.size() - 1 : times_.size();
-  const auto part = directory_ / "results.nc.part";
-  int ncid = -1;
-  check_nc(nc_create(part.c_str(), NC_NETCDF4 | NC_CLOBBER, &ncid), "creating", part);
+void ResultsWriter::verify_final_file(const std::string& status) const {
   try {
-    std::map<std::string, int> dim_ids;
-    int time_dim = -1;
-    check_nc(nc_def_dim(ncid, "time", NC_UNLIMITED, &time_dim), "defining time", part);
-    dim_ids["time"] = time_dim;
-    for (const auto& [name, size] : dimensions_) {
-      int id = -1;
-      check_nc(nc_def_dim(ncid, name.c_str(), size, &id), "defining dimension " + name, part);
-      dim_ids[name] = id;
+    const ResultsFile file(nc_path_);
+    HYDROFLEX_VERIFY(file.global_attribute("status") == status, "results.nc does not say " << status);
+    for (const auto& r : records_) {
+      HYDROFLEX_VERIFY(file.dimension(r.coordinate.name) == r.total,
+                       "results.nc holds " << file.dimension(r.coordinate.name) << " records of "
+                                           << r.coordinate.name << ", " << r.total << " were written");
     }
-    int time_var = -1;
-    check_nc(nc_def_var(ncid, "time", NC_DOUBLE, 1, &time_dim, &time_var), "defining time", part);
-    put_text_attribute(ncid, time_var, "units", "s", part);
-    put_text_attribute(ncid, time_var, "long_name", "time", part);
-    put_text_attribute(ncid, time_var, "standard_name", "time", part);
-
-    std::map<std::string, int> label_vars;
-    for (const auto& [dim, labels] : labels_) {
-      int id = -1;
-      const int d = dim_ids.at(dim);
-      check_nc(nc_def_var(ncid, dim.c_str(), NC_STRING, 1, &d, &id), "defining labels " + dim, part);
-      label_vars[dim] = id;
-    }
-    const auto define = [&](const VariableSpec& spec) {
-      std::vector<int> dims;
-      for (const auto& d : spec.dimensions) dims.push_back(dim_ids.at(d));
-      int id = -1;
-      check_nc(
-          nc_def_var(ncid, spec.name.c_str(), NC_DOUBLE, static_cast<int>(dims.size()), dims.data(), &id),
-          "defining variable " + spec.name, part);
-      put_text_attribute(ncid, id, "units", spec.units, part);
-      put_text_attribute(ncid, id, "long_name", spec.long_name, part);
-      const double fill = std::numeric_limits<double>::quiet_NaN();
-      check_nc(nc_put_att_double(ncid, id, "_FillValue", NC_DOUBLE, 1, &fill), "fill value", part);
-      return id;
-    };
-    std::vector<int> static_ids;
-    for (const auto& v : statics_) static_ids.push_back(define(v.spec));
-    std::vector<int> series_ids;
-    for (const auto& s : series_) series_ids.push_back(define(s.spec));
-
-    put_text_attribute(ncid, NC_GLOBAL, "Conventions", "CF-1.8", part);
-    put_text_attribute(
-        ncid, NC_GLOBAL, "title",
-        metadata_.title.empty() ? "hydroflex " + metadata_.case_kind + " results" : metadata_.title, part);
-    put_text_attribute(ncid, NC_GLOBAL, "source", fmt::format("hydroflex {}", core::version()), part);
-    put_text_attribute(ncid, NC_GLOBAL, "hydroflex_version", std::string(core::version()), part);
-    put_text_attribute(ncid, NC_GLOBAL, "git_hash", std::string(core::git_hash()), part);
-    put_text_attribute(ncid, NC_GLOBAL, "case_kind", metadata_.case_kind, part);
-    put_text_attribute(ncid, NC_GLOBAL, "case_file", metadata_.case_file, part);
-    put_text_attribute(ncid, NC_GLOBAL, "case_text", metadata_.case_text, part);
-    put_text_attribute(ncid, NC_GLOBAL, "start_time", start_time_, part);
-    put_text_attribute(ncid, NC_GLOBAL, "last_write_time", utc_now(), part);
-    put_text_attribute(ncid, NC_GLOBAL, "status", status, part);
-    put_text_attribute(ncid, NC_GLOBAL, "steps_written", std::to_string(steps), part);
-    for (const auto& [name, value] : attributes_) put_text_attribute(ncid, NC_GLOBAL, name, value, part);
-    for (const auto& [name, value] : extra_attributes) put_text_attribute(ncid, NC_GLOBAL, name, value, part);
-    check_nc(nc_enddef(ncid), "ending definitions", part);
-
-    for (const auto& [dim, labels] : labels_) {
-      std::vector<const char*> pointers;
-      for (const auto& l : labels) pointers.push_back(l.c_str());
-      if (!pointers.empty()) {
-        check_nc(nc_put_var_string(ncid, label_vars.at(dim), pointers.data()), "writing labels " + dim, part);
-      }
-    }
-    for (std::size_t i = 0; i < statics_.size(); ++i) {
-      if (!statics_[i].values.empty()) {
-        check_nc(nc_put_var_double(ncid, static_ids[i], statics_[i].values.data()),
-                 "writing " + statics_[i].spec.name, part);
-      }
-    }
-    if (steps > 0) {
-      const std::size_t start0 = 0;
-      check_nc(nc_put_vara_double(ncid, time_var, &start0, &steps, times_.data()), "writing time", part);
-      for (std::size_t i = 0; i < series_.size(); ++i) {
-        const auto& s = series_[i];
-        if (s.values_per_step == 0) continue;
-        std::vector<std::size_t> start(s.spec.dimensions.size(), 0);
-        std::vector<std::size_t> count;
-        count.push_back(steps);
-        for (std::size_t d = 1; d < s.spec.dimensions.size(); ++d)
-          count.push_back(dimension_size(s.spec.dimensions[d]));
-        check_nc(nc_put_vara_double(ncid, series_ids[i], start.data(), count.data(), s.data.data()),
-                 "writing " + s.spec.name, part);
-      }
-    }
-  } catch (...) {
-    nc_close(ncid);
-    throw;
+  } catch (const core::InputError& e) {
+    throw core::InternalError(std::string("the final results.nc does not open: ") + e.what());
   }
-  check_nc(nc_close(ncid), "closing", part);
+}
+
+ResultsWriter::Attributes ResultsWriter::run_attributes(const std::string& status) const {
+  Attributes a;
+  a["Conventions"] = std::string("CF-1.8");
+  a["title"] = metadata_.title.empty() ? "hydroflex " + metadata_.case_kind + " results" : metadata_.title;
+  a["source"] = fmt::format("hydroflex {}", core::version());
+  a["hydroflex_version"] = std::string(core::version());
+  a["git_hash"] = std::string(core::git_hash());
+  a["case_kind"] = metadata_.case_kind;
+  a["case_file"] = metadata_.case_file;
+  a["case_text"] = metadata_.case_text;
+  a["input_files_sha256"] = input_digests_;
+  a["start_time"] = start_time_;
+  a["last_write_time"] = utc_now();
+  a["status"] = status;
+  for (const auto& [name, value] : attributes_) a[name] = value;
+  return a;
+}
+
+void ResultsWriter::write_placeholder() {
+  // The run's metadata and no variables yet: replaces nothing but an absent file.
+  {
+    int ncid = -1;
+    errno = 0;
+    check_nc(nc_create(shadow_path_.c_str(), NC_NETCDF4 | NC_CLOBBER, &ncid), "creating", shadow_path_);
+    NcFile file(ncid, shadow_path_);
+    for (const auto& [name, value] : run_attributes("incomplete"))
+      put_attribute(ncid, NC_GLOBAL, name, value, shadow_path_);
+    file.close();
+  }
   std::error_code ec;
-  std::filesystem::rename(part, nc_path_, ec);  // atomic on POSIX: readers see the old or the new file
+  std::filesystem::rename(shadow_path_, nc_path_, ec);
+  if (ec) throw_filesystem_error(ec.value(), "rename the new results file onto results.nc", nc_path_);
+}
+
+void ResultsWriter::create_file(const std::filesystem::path& path, const std::string& status) {
+  int ncid = -1;
+  errno = 0;
+  check_nc(nc_create(path.c_str(), NC_NETCDF4 | NC_CLOBBER, &ncid), "creating", path);
+  NcFile file(ncid, path);
+  std::map<std::string, int> dim_ids;
+  for (const auto& r : records_) {
+    int id = -1;
+    check_nc(nc_def_dim(ncid, r.coordinate.name.c_str(), NC_UNLIMITED, &id), "defining " + r.coordinate.name,
+             path);
+    dim_ids[r.coordinate.name] = id;
+  }
+  for (const auto& [name, size] : dimensions_) {
+    int id = -1;
+    check_nc(nc_def_dim(ncid, name.c_str(), size, &id), "defining dimension " + name, path);
+    dim_ids[name] = id;
+  }
+  const auto define = [&](const VariableSpec& spec, bool record) {
+    std::vector<int> dims;
+    for (const auto& d : spec.dimensions) dims.push_back(dim_ids.at(d));
+    int id = -1;
+    check_nc(nc_def_var(ncid, spec.name.c_str(), NC_DOUBLE, static_cast<int>(dims.size()), dims.data(), &id),
+             "defining variable " + spec.name, path);
+    if (record) {
+      std::size_t per_record = 1;
+      for (std::size_t d = 1; d < spec.dimensions.size(); ++d)
+        per_record *= dimension_size(spec.dimensions[d]);
+      std::vector<std::size_t> chunks{records_per_chunk(per_record)};
+      for (std::size_t d = 1; d < spec.dimensions.size(); ++d)
+        chunks.push_back(std::max<std::size_t>(dimension_size(spec.dimensions[d]), 1));
+      check_nc(nc_def_var_chunking(ncid, id, NC_CHUNKED, chunks.data()), "chunking " + spec.name, path);
+    }
+    put_attribute(ncid, id, "units", spec.units, path);
+    put_attribute(ncid, id, "long_name", spec.long_name, path);
+    const double fill = std::numeric_limits<double>::quiet_NaN();
+    check_nc(nc_put_att_double(ncid, id, "_FillValue", NC_DOUBLE, 1, &fill), "fill value", path);
+    return id;
+  };
+  for (const auto& r : records_) {
+    const int id = define(r.coordinate, true);
+    if (r.coordinate.name == "time") put_attribute(ncid, id, "standard_name", std::string("time"), path);
+  }
+  std::map<std::string, int> label_vars;
+  for (const auto& [dim, labels] : labels_) {
+    int id = -1;
+    const int d = dim_ids.at(dim);
+    check_nc(nc_def_var(ncid, dim.c_str(), NC_STRING, 1, &d, &id), "defining labels " + dim, path);
+    label_vars[dim] = id;
+  }
+  std::vector<int> static_ids;
+  for (const auto& v : statics_) static_ids.push_back(define(v.spec, false));
+  for (const auto& s : series_) define(s.spec, true);
+  for (const auto& [name, value] : run_attributes(status)) put_attribute(ncid, NC_GLOBAL, name, value, path);
+  put_attribute(ncid, NC_GLOBAL, "steps_written", std::int64_t{0}, path);
+  check_nc(nc_enddef(ncid), "ending definitions", path);
+  for (const auto& [dim, labels] : labels_) {
+    std::vector<const char*> pointers;
+    for (const auto& l : labels) pointers.push_back(l.c_str());
+    if (!pointers.empty())
+      check_nc(nc_put_var_string(ncid, label_vars.at(dim), pointers.data()), "writing labels " + dim, path);
+  }
+  for (std::size_t i = 0; i < statics_.size(); ++i) {
+    if (!statics_[i].values.empty()) {
+      check_nc(nc_put_var_double(ncid, static_ids[i], statics_[i].values.data()),
+               "writing " + statics_[i].spec.name, path);
+    }
+  }
+  file.close();
+}
+
+void ResultsWriter::materialise() {
+  // Both files hold the definitions and no record; results.nc becomes the first of them.
+  create_file(shadow_path_, "incomplete");
+  std::error_code ec;
+  std::filesystem::rename(shadow_path_, nc_path_, ec);
+  if (ec) throw_filesystem_error(ec.value(), "rename the new results file onto results.nc", nc_path_);
+  create_file(shadow_path_, "incomplete");
+  for (auto& r : records_) r.in_visible = r.in_shadow = 0;
+  materialised_ = true;
+}
+
+void ResultsWriter::append_to_shadow(const std::string& status, const Attributes& extra) {
+  int ncid = -1;
+  errno = 0;
+  check_nc(nc_open(shadow_path_.c_str(), NC_WRITE, &ncid), "opening", shadow_path_);
+  NcFile file(ncid, shadow_path_);
+  for (std::size_t r = 0; r < records_.size(); ++r) {
+    auto& record = records_[r];
+    if (record.total == record.in_shadow) continue;
+    HYDROFLEX_VERIFY(record.in_shadow >= record.base, "records of the shadow file dropped from memory");
+    const std::size_t first = record.in_shadow;
+    const std::size_t count = record.total - first;
+    const std::size_t offset = first - record.base;
+    check_nc(nc_put_vara_double(ncid, variable_id(ncid, record.coordinate.name, shadow_path_), &first, &count,
+                                record.buffered.data() + offset),
+             "writing " + record.coordinate.name, shadow_path_);
+    for (const auto& s : series_) {
+      if (s.record != r || s.values_per_step == 0) continue;
+      std::vector<std::size_t> start(s.spec.dimensions.size(), 0);
+      start[0] = first;
+      std::vector<std::size_t> counts{count};
+      for (std::size_t d = 1; d < s.spec.dimensions.size(); ++d)
+        counts.push_back(dimension_size(s.spec.dimensions[d]));
+      check_nc(nc_put_vara_double(ncid, variable_id(ncid, s.spec.name, shadow_path_), start.data(),
+                                  counts.data(), s.buffered.data() + offset * s.values_per_step),
+               "writing " + s.spec.name, shadow_path_);
+    }
+    record.in_shadow = record.total;
+  }
+  Attributes attributes = run_attributes(status);
+  attributes["steps_written"] = static_cast<std::int64_t>(steps());
+  for (const auto& [name, value] : extra) attributes[name] = value;
+  for (const auto& [name, value] : attributes) put_attribute(ncid, NC_GLOBAL, name, value, shadow_path_);
+  file.close();
+}
+
+void ResultsWriter::swap_shadow_in() {
+  // results.nc → X, shadow → Y. Afterwards results.nc → Y, shadow → X; results.nc names a closed,
+  // complete file at every moment in between (link and rename are atomic).
+  const auto keep = directory_ / ".results.nc.keep";
+  std::error_code ec;
+  std::filesystem::remove(keep, ec);
+  std::filesystem::create_hard_link(nc_path_, keep, ec);
+  if (ec) throw_filesystem_error(ec.value(), "link results.nc", keep);
+  std::filesystem::rename(shadow_path_, nc_path_, ec);
+  if (ec) throw_filesystem_error(ec.value(), "rename the shadow file onto results.nc", nc_path_);
+  std::filesystem::rename(keep, shadow_path_, ec);
   if (ec)
-    throw core::InternalError("cannot rename " + part.string() + " to " + nc_path_.string() + ": " +
-                              ec.message());
+    throw_filesystem_error(ec.value(), "rename the earlier results.nc to the shadow file", shadow_path_);
+  for (auto& r : records_) std::swap(r.in_visible, r.in_shadow);
+}
+
+void ResultsWriter::write(const std::string& status, const Attributes& extra) {
+  const auto started = std::chrono::steady_clock::now();
+  if (!materialised_) materialise();
+  flush_csv();
+  append_to_shadow(status, extra);
+  swap_shadow_in();
+  // Drop the records both files hold.
+  for (std::size_t r = 0; r < records_.size(); ++r) {
+    auto& record = records_[r];
+    const std::size_t keep_from = std::min(record.in_visible, record.in_shadow);
+    const std::size_t drop = keep_from - record.base;
+    if (drop == 0) continue;
+    record.buffered.erase(record.buffered.begin(),
+                          record.buffered.begin() + static_cast<std::ptrdiff_t>(drop));
+    for (auto& s : series_) {
+      if (s.record == r) {
+        s.buffered.erase(s.buffered.begin(),
+                         s.buffered.begin() + static_cast<std::ptrdiff_t>(drop * s.values_per_step));
+      }
+    }
+    record.base = keep_from;
+  }
   last_flush_ = std::chrono::steady_clock::now();
   last_write_seconds_ = std::chrono::duration<double>(last_flush_ - started).count();
 }
@@ -454,6 +763,26 @@ std::string ResultsFile::variable_attribute(const std::string& variable, const s
 
 std::string ResultsFile::global_attribute(const std::string& attribute) const {
   return variable_attribute("", attribute);
+}
+
+bool ResultsFile::has_global_attribute(const std::string& name) const {
+  int id = -1;
+  return nc_inq_attid(ncid_, NC_GLOBAL, name.c_str(), &id) == NC_NOERR;
+}
+
+double ResultsFile::global_number(const std::string& attribute) const {
+  std::size_t len = 0;
+  check_nc(nc_inq_attlen(ncid_, NC_GLOBAL, attribute.c_str(), &len), "finding attribute " + attribute, path_);
+  nc_type type = NC_NAT;
+  check_nc(nc_inq_atttype(ncid_, NC_GLOBAL, attribute.c_str(), &type), "type of attribute " + attribute,
+           path_);
+  if (len != 1 || type == NC_CHAR || type == NC_STRING) {
+    throw core::InputError(path_, 0, attribute, "expected one number in the global attribute, found text");
+  }
+  double value = 0.0;
+  check_nc(nc_get_att_double(ncid_, NC_GLOBAL, attribute.c_str(), &value), "reading attribute " + attribute,
+           path_);
+  return value;
 }
 
 std::vector<std::string> ResultsFile::labels(const std::string& name) const {

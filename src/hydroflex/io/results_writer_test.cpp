@@ -2,15 +2,21 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <random>
 #include <thread>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/log.hpp"
+#include "hydroflex/io/output_directory.hpp"
 
 namespace hydroflex::io {
 namespace {
@@ -192,7 +198,7 @@ TEST(ResultsWriter, ResumesAnInterruptedRunOfTheSameCase) {
   }
   ResultsFile file(dir / "results.nc");
   EXPECT_EQ(file.global_attribute("status"), "complete");
-  EXPECT_EQ(file.global_attribute("resumed_at_step"), "5");
+  EXPECT_EQ(file.global_number("resumed_at_step"), 5.0);
   const auto a = file.values("a");
   ASSERT_EQ(a.size(), 8U);
   for (std::size_t i = 0; i < 8; ++i) EXPECT_DOUBLE_EQ(a[i], 10.0 * static_cast<double>(i));
@@ -219,6 +225,328 @@ TEST(ResultsWriter, DoesNotResumeAnotherCase) {
   ResultsFile file(dir / "results.nc");
   EXPECT_EQ(file.dimension("time"), 0U);  // the other case's steps are gone
   std::filesystem::remove_all(dir);
+}
+
+// Run `body` in a child process and return its exit status (or -signal).
+template <typename Body>
+int in_child(Body body) {
+  const pid_t child = fork();
+  if (child == 0) {
+    int code = 0;
+    try {
+      code = body();
+    } catch (const core::InputError&) {
+      code = 2;
+    } catch (...) {
+      code = 1;
+    }
+    _exit(code);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+// SIGKILL at random moments, many times: every kill leaves a results.nc that opens, says
+// "incomplete", is one contiguous run from step 0 and holds at least every step whose flush the
+// writer had reported done (through a pipe) before the kill.
+TEST(ResultsWriter, RandomSigkillsAlwaysLeaveEveryFlushedStep) {
+  const auto dir = fresh_dir("random_kill");
+  std::mt19937 random(12345);
+  std::uniform_int_distribution<int> delay_us(5000, 150000);
+  // HYDROFLEX_KILL_TRIALS: more kills for a stress run (docs/validation.md).
+  const char* trials = std::getenv("HYDROFLEX_KILL_TRIALS");
+  const int kKills = trials != nullptr ? std::max(1, std::atoi(trials)) : 40;
+  int with_flushes = 0;
+  for (int trial = 0; trial < kKills; ++trial) {
+    int pipe_fds[2];
+    ASSERT_EQ(pipe(pipe_fds), 0);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      close(pipe_fds[0]);
+      ResultsWriter writer(dir, {.case_kind = "test"}, {.flush_interval_s = 1e9, .write_csv = true});
+      writer.add_dimension("section", 41);
+      const auto a = writer.add_time_series({"step_index", {"time"}, "1", "index of the step"});
+      const auto f = writer.add_time_series({"force", {"time", "section"}, "N", "force per section"});
+      std::vector<double> values(41);
+      for (std::uint64_t i = 0;; ++i) {  // runs until killed
+        writer.begin_step(static_cast<double>(i));
+        writer.set(a, static_cast<double>(i));
+        std::fill(values.begin(), values.end(), static_cast<double>(i));
+        writer.set(f, values);
+        writer.end_step();
+        if (i % 7 == 6) {
+          writer.flush();
+          const std::uint64_t flushed = i + 1;
+          if (write(pipe_fds[1], &flushed, sizeof(flushed)) != sizeof(flushed)) _exit(1);
+        }
+      }
+    }
+    close(pipe_fds[1]);
+    std::this_thread::sleep_for(std::chrono::microseconds(delay_us(random)));
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "trial " << trial;
+    std::uint64_t flushed = 0, value = 0;
+    while (read(pipe_fds[0], &value, sizeof(value)) == sizeof(value)) flushed = value;
+    close(pipe_fds[0]);
+    if (flushed > 0) ++with_flushes;
+    if (!std::filesystem::exists(dir / "results.nc")) {
+      ASSERT_EQ(flushed, 0U) << "trial " << trial << ": no results.nc after a reported flush";
+      continue;
+    }
+    ResultsFile file(dir / "results.nc");  // throws (fails the test) if unreadable
+    EXPECT_EQ(file.global_attribute("status"), "incomplete") << "trial " << trial;
+    if (!file.has_variable("time")) {  // killed before the first record: the placeholder
+      ASSERT_EQ(flushed, 0U) << "trial " << trial;
+      continue;
+    }
+    const auto times = file.values("time");
+    const auto force = file.values("force");
+    ASSERT_GE(times.size(), flushed) << "trial " << trial << ": a flushed step is missing";
+    ASSERT_EQ(force.size(), 41 * times.size());
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      ASSERT_EQ(times[i], static_cast<double>(i)) << "trial " << trial;
+      ASSERT_EQ(force[41 * i + 40], static_cast<double>(i)) << "trial " << trial;
+    }
+  }
+  EXPECT_GE(with_flushes, kKills / 4) << "too few kills came after a flush to test anything";
+  std::printf("%d kills, %d after at least one flush\n", kKills, with_flushes);
+  std::filesystem::remove_all(dir);
+}
+
+// Bytes written per flush do not grow with the file (the old writer rewrote the whole file): the
+// last 20 flushes of a 400-flush run write no more than twice what the first 20 wrote.
+TEST(ResultsWriter, BytesWrittenPerFlushDoNotGrowWithTheFile) {
+  const auto dir = fresh_dir("linear");
+  const auto written_bytes = [] {
+    std::ifstream io("/proc/self/io");
+    std::string key;
+    std::uint64_t value = 0;
+    while (io >> key >> value) {
+      if (key == "wchar:") return value;
+    }
+    return std::uint64_t{0};
+  };
+  ResultsWriter writer(dir, {.case_kind = "test"}, {.flush_interval_s = 1e9, .write_csv = false});
+  writer.add_dimension("section", 41);
+  const auto f = writer.add_time_series({"force", {"time", "section"}, "N", "force per section"});
+  const std::vector<double> values(41, 1.0);
+  std::vector<std::uint64_t> per_flush;
+  for (int flush = 0; flush < 400; ++flush) {
+    for (int i = 0; i < 25; ++i) {
+      writer.begin_step(flush * 25.0 + i);
+      writer.set(f, values);
+      writer.end_step();
+    }
+    const auto before = written_bytes();
+    writer.flush();
+    per_flush.push_back(written_bytes() - before);
+  }
+  if (per_flush.front() == 0) GTEST_SKIP() << "/proc/self/io not available";
+  const auto sum = [&](std::size_t first) {
+    std::uint64_t total = 0;
+    for (std::size_t k = first; k < first + 20; ++k) total += per_flush[k];
+    return total;
+  };
+  EXPECT_LE(sum(per_flush.size() - 20), 2 * sum(10));
+  writer.finish({});
+  EXPECT_EQ(ResultsFile(dir / "results.nc").dimension("time"), 10000U);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ResultsWriter, RecordDimensionsBesidesTimeAreAppendedWithTheirCsv) {
+  const auto dir = fresh_dir("omega");
+  {
+    ResultsWriter writer(dir, {.case_kind = "test"}, {.flush_interval_s = 0.0});
+    writer.add_dimension("dof", 2);
+    writer.add_labels("dof", {"surge", "heave"});
+    writer.add_record_dimension({"omega", {"omega"}, "rad s-1", "radian frequency"});
+    const auto ka = writer.add_time_series({"ka", {"omega"}, "1", "ka"});
+    const auto x = writer.add_time_series({"force", {"omega", "dof"}, "N m-1", "force"});
+    const auto h = writer.add_time_series({"elevation", {"time"}, "m", "elevation"});
+    for (int w = 0; w < 3; ++w) {
+      writer.begin_record("omega", 0.5 + w);
+      writer.set(ka, 0.1 * w);
+      const std::vector<double> force{1.0 * w, 2.0 * w};
+      writer.set(x, force);
+      writer.end_record();
+    }
+    writer.begin_step(0.0);
+    writer.set(h, 0.25);
+    writer.end_step();
+    core::RunSummary summary;
+    summary.steps = 3;
+    writer.finish(summary);
+  }
+  ResultsFile file(dir / "results.nc");
+  EXPECT_EQ(file.values("omega"), (std::vector<double>{0.5, 1.5, 2.5}));
+  EXPECT_EQ(file.variable_attribute("omega", "units"), "rad s-1");
+  EXPECT_EQ(file.shape("force"), (std::vector<std::size_t>{3, 2}));
+  EXPECT_EQ(file.values("force")[5], 4.0);
+  EXPECT_EQ(file.dimension("time"), 1U);
+  std::ifstream csv(dir / "force.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "omega [rad s-1],force surge [N m-1],force heave [N m-1]");
+  std::getline(csv, row);
+  EXPECT_EQ(row, "0.5,0,0");
+  std::ifstream scalars(dir / "omega_series.csv");
+  std::getline(scalars, header);
+  EXPECT_EQ(header, "omega [rad s-1],ka [1]");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ResultsWriter, SeriesOverTwoInnerDimensionsGetOneCsvColumnPerPair) {
+  const auto dir = fresh_dir("csv3");
+  {
+    ResultsWriter writer(dir, {.case_kind = "test"});
+    writer.add_dimension("dof_i", 2);
+    writer.add_dimension("dof_j", 2);
+    writer.add_labels("dof_i", {"surge", "heave"});
+    writer.add_labels("dof_j", {"surge", "heave"});
+    const auto k = writer.add_time_series({"k", {"time", "dof_i", "dof_j"}, "kg s-2", "k"});
+    writer.begin_step(0.0);
+    const std::vector<double> v{1, 2, 3, 4};
+    writer.set(k, v);
+    writer.end_step();
+    writer.finish({});
+  }
+  std::ifstream csv(dir / "k.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(
+      header,
+      "time [s],k surge:surge [kg s-2],k surge:heave [kg s-2],k heave:surge [kg s-2],k heave:heave [kg s-2]");
+  std::getline(csv, row);
+  EXPECT_EQ(row, "0,1,2,3,4");
+  std::filesystem::remove_all(dir);
+}
+
+// Run metadata: numbers as numbers, the real wall time, the process's warnings and the input
+// files' SHA-256 (FIPS 180-2 test vector for "abc").
+TEST(ResultsWriter, StoresTruthfulMetadata) {
+  const auto dir = fresh_dir("metadata");
+  std::filesystem::create_directories(dir);
+  const auto input = dir / "table.txt";
+  std::ofstream(input) << "abc";
+  core::reset_warning_count();
+  {
+    ResultsWriter writer(dir, {.case_kind = "test", .input_files = {input}});
+    core::warn("a test warning");
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    core::RunSummary summary;
+    summary.steps = 7;
+    writer.finish(summary);
+  }
+  ResultsFile file(dir / "results.nc");
+  EXPECT_EQ(file.global_number("steps"), 7.0);
+  EXPECT_EQ(file.global_number("warnings"), 1.0);
+  EXPECT_GE(file.global_number("wall_time_s"), 1.0);
+  EXPECT_NE(file.global_attribute("start_time"), file.global_attribute("end_time"));
+  EXPECT_EQ(file.global_attribute("input_files_sha256"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad  " + input.string() + "\n");
+  EXPECT_THROW((void)file.global_number("status"), core::InputError);
+  core::reset_warning_count();
+  std::filesystem::remove_all(dir);
+}
+
+// No shadow or temporary file is left after finish(), fail() or destruction; an earlier
+// results.nc is moved aside, never left saying "complete" beside a new run.
+TEST(ResultsWriter, LeavesNoTemporaryFileAndMovesEarlierResultsAside) {
+  const auto dir = fresh_dir("tidy");
+  const auto only_results = [&] {
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      const auto name = entry.path().filename().string();
+      if (name.find("shadow") != std::string::npos || name.find("part") != std::string::npos ||
+          name.find("keep") != std::string::npos)
+        return false;
+    }
+    return true;
+  };
+  {
+    ResultsWriter writer(dir, {.case_kind = "first"});
+    const auto a = writer.add_time_series({"a", {"time"}, "1", "a"});
+    writer.begin_step(0.0);
+    writer.set(a, 1.0);
+    writer.end_step();
+    writer.finish({});
+  }
+  EXPECT_TRUE(only_results());
+  {
+    ResultsWriter writer(dir, {.case_kind = "second"});
+    EXPECT_EQ(ResultsFile(dir / "results.nc").global_attribute("status"), "incomplete");
+    EXPECT_EQ(ResultsFile(dir / "results.previous.nc").global_attribute("case_kind"), "first");
+  }
+  EXPECT_TRUE(only_results());
+  {
+    ResultsWriter writer(dir, {.case_kind = "third"});
+    writer.fail("stopped");
+  }
+  EXPECT_TRUE(only_results());
+  std::filesystem::remove_all(dir);
+}
+
+// A second run into a folder that a live writer holds is refused (InputError → exit 2).
+TEST(ResultsWriter, SecondRunIntoTheSameFolderIsRefused) {
+  const auto dir = fresh_dir("lock");
+  ResultsWriter writer(dir, {.case_kind = "first"});
+  EXPECT_EQ(in_child([&] {
+              ResultsWriter second(dir, {.case_kind = "second"});
+              return 0;
+            }),
+            2);
+  try {
+    const OutputDirectoryLock other(
+        dir);  // a second open file description conflicts, as another process would
+    FAIL() << "the lock was taken twice";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("in use by another hydroflex run"), std::string::npos) << e.what();
+  }
+  // Within the process, the CLI and the writer share the one lock.
+  EXPECT_NO_THROW((void)lock_output_directory(dir));
+  std::filesystem::remove_all(dir);
+}
+
+// A write refused by the system is named: here the file size limit (EFBIG, as a full disk
+// gives ENOSPC) is an InputError saying so, not an internal error.
+TEST(ResultsWriter, FileSizeLimitIsNamedAsAnInputError) {
+  const auto dir = fresh_dir("fsize");
+  const int code = in_child([&] {
+    signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{200000, 200000};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    ResultsWriter writer(dir, {.case_kind = "test"}, {.flush_interval_s = 0.0, .write_csv = false});
+    writer.add_dimension("section", 1000);
+    const auto f = writer.add_time_series({"force", {"time", "section"}, "N", "force"});
+    const std::vector<double> values(1000, 1.0);
+    try {
+      for (int i = 0; i < 1000; ++i) {
+        writer.begin_step(i);
+        writer.set(f, values);
+        writer.end_step();
+      }
+    } catch (const core::InputError& e) {
+      return std::string(e.what()).find("file size limit exceeded") != std::string::npos ? 2 : 3;
+    }
+    return 0;
+  });
+  EXPECT_EQ(code, 2);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(OutputDirectory, UserCausedErrnoValuesAreInputErrors) {
+  EXPECT_THROW(throw_filesystem_error(ENOSPC, "write", "/x"), core::InputError);
+  EXPECT_THROW(throw_filesystem_error(EACCES, "write", "/x"), core::InputError);
+  EXPECT_THROW(throw_filesystem_error(EROFS, "write", "/x"), core::InputError);
+  EXPECT_THROW(throw_filesystem_error(EBADF, "write", "/x"), core::InternalError);
+  try {
+    throw_filesystem_error(ENOSPC, "write results.nc", "/x");
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("disk full (no space left on device)"), std::string::npos);
+  }
 }
 
 TEST(ResultsFile, MissingFileIsAnInputError) {
