@@ -27,6 +27,7 @@
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/core/version.hpp"
 #include "hydroflex/io/case_reader.hpp"
+#include "hydroflex/io/output_directory.hpp"
 
 namespace {
 
@@ -168,11 +169,13 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     auto prepared = hydroflex::cases::prepare_case(doc);
     const fs::path out_dir =
         run_out.empty() ? fs::path("out") / fs::path(run_case).stem() : fs::path(run_out);
-    fs::create_directories(out_dir);
+    // Refuses a second run into the same folder before anything in it is touched (the results
+    // writer shares this lock).
+    const auto output_lock = hydroflex::io::lock_output_directory(out_dir);
     { std::ofstream(out_dir / "case.resolved.yaml") << doc.resolved_text(); }
-    if (resume) {
-      // No case kind restores its state from results.nc yet (ResultsWriter::resume_from_existing
-      // is the library support for it): say so instead of silently starting over.
+    if (resume && !prepared->can_resume()) {
+      // This kind does not restore its state from results.nc (water_entry does): say so instead of
+      // silently starting over.
       hydroflex::core::warn("--resume: case kind '{}' cannot resume an interrupted run yet; starting over",
                             doc.root().text("case", ""));
     }

@@ -1,61 +1,108 @@
-// Cost of recording results: one step of a ship-sized record, and one crash-safe rewrite of
-// results.nc (the flush that runs every ≥ 2 s of wall time).
+// Cost of recording results (docs/performance.md, docs/developer/results-file.md): the record of
+// one coupled ship step, a 10 000-step run of that record with its flushes, and one flush after
+// N records are already in the file (it must not grow with N: the writer appends, never rewrites).
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "hydroflex/io/results_writer.hpp"
 
 namespace {
 
+using hydroflex::io::ResultsWriter;
+
 std::filesystem::path bench_dir() {
   return std::filesystem::temp_directory_path() / ("hydroflex_bench_" + std::to_string(getpid()));
 }
 
-// 41 sections × 3 force components + 20 scalars per step: the coupled ship case's record.
-void BM_RecordOneStep(benchmark::State& state) {
-  hydroflex::io::ResultsWriter writer(bench_dir(), {.case_kind = "bench"},
-                                      {.flush_interval_s = 1e9, .write_csv = true});
-  writer.add_dimension("section", 41);
-  std::vector<hydroflex::io::ResultsWriter::VariableId> scalars;
-  for (int i = 0; i < 20; ++i)
-    scalars.push_back(writer.add_time_series({fmt::format("s{}", i), {"time"}, "1", "x"}));
-  std::vector<hydroflex::io::ResultsWriter::VariableId> per_section;
-  for (int i = 0; i < 3; ++i) {
-    per_section.push_back(writer.add_time_series({fmt::format("f{}", i), {"time", "section"}, "N", "x"}));
+// The coupled ship run's record: 3 series over 41 sections (slamming force, vertical shear,
+// vertical bending moment), 20 sensor pressures, 20 scalars (motions, energies, event states).
+struct ShipRecord {
+  std::vector<ResultsWriter::VariableId> scalars;
+  std::vector<ResultsWriter::VariableId> per_section;
+  ResultsWriter::VariableId sensors = 0;
+  std::vector<double> section_values = std::vector<double>(41, 1.0);
+  std::vector<double> sensor_values = std::vector<double>(20, 2.0);
+
+  explicit ShipRecord(ResultsWriter& writer) {
+    writer.add_dimension("section", 41);
+    writer.add_dimension("sensor", 20);
+    for (int i = 0; i < 20; ++i)
+      scalars.push_back(writer.add_time_series({fmt::format("s{}", i), {"time"}, "1", "x"}));
+    for (const char* name : {"slamming_force", "vertical_shear", "vertical_bending_moment"})
+      per_section.push_back(writer.add_time_series({name, {"time", "section"}, "N", "x"}));
+    sensors = writer.add_time_series({"sensor_pressure", {"time", "sensor"}, "Pa", "x"});
   }
-  const std::vector<double> values(41, 1.0);
-  double t = 0.0;
-  for (auto _ : state) {
+  void record(ResultsWriter& writer, double t) const {
     writer.begin_step(t);
     for (auto id : scalars) writer.set(id, t);
-    for (auto id : per_section) writer.set(id, values);
+    for (auto id : per_section) writer.set(id, section_values);
+    writer.set(sensors, sensor_values);
     writer.end_step();
+  }
+};
+
+// One step of the record (CSV copies included), no flush.
+void BM_RecordOneStep(benchmark::State& state) {
+  std::filesystem::remove_all(bench_dir());
+  ResultsWriter writer(bench_dir(), {.case_kind = "bench"}, {.flush_interval_s = 1e9, .write_csv = true});
+  const ShipRecord record(writer);
+  double t = 0.0;
+  for (auto _ : state) {
+    record.record(writer, t);
     t += 1e-3;
   }
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_RecordOneStep);
 
-// Rewrite of results.nc holding `range(0)` steps of the record above.
-void BM_FlushResultsFile(benchmark::State& state) {
-  hydroflex::io::ResultsWriter writer(bench_dir(), {.case_kind = "bench"},
-                                      {.flush_interval_s = 1e9, .write_csv = false});
-  writer.add_dimension("section", 41);
-  const auto scalar = writer.add_time_series({"s", {"time"}, "1", "x"});
-  const auto force = writer.add_time_series({"f", {"time", "section"}, "N", "x"});
-  const std::vector<double> values(41, 1.0);
-  for (int64_t i = 0; i < state.range(0); ++i) {
-    writer.begin_step(static_cast<double>(i));
-    writer.set(scalar, 1.0);
-    writer.set(force, values);
-    writer.end_step();
+// A whole 10 000-step run of the record with a flush every `range(0)` steps (100: 100 flushes, far
+// more than the 2 s interval gives a run whose steps take ≥ 0.1 ms), CSV included, finish() and
+// its check of the final file included. Reported per step.
+void BM_Run10000Steps(benchmark::State& state) {
+  const auto every = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    std::filesystem::remove_all(bench_dir());
+    ResultsWriter writer(bench_dir(), {.case_kind = "bench"}, {.flush_interval_s = 1e9, .write_csv = true});
+    const ShipRecord record(writer);
+    for (int n = 0; n < 10000; ++n) {
+      record.record(writer, 1e-3 * n);
+      if ((n + 1) % every == 0) writer.flush();
+    }
+    writer.finish({});
   }
-  for (auto _ : state) writer.flush();
+  // Items = steps: the "per item" time printed by the benchmark is the cost of one step.
+  state.SetItemsProcessed(state.iterations() * 10000);
 }
-BENCHMARK(BM_FlushResultsFile)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Run10000Steps)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// One flush of 100 new steps after `range(0)` steps are already in results.nc: constant in
+// range(0) (the old writer's rewrite grew linearly: 8.6 ms at 1 000, 2.07 s at 100 000 steps).
+void BM_FlushAfter(benchmark::State& state) {
+  std::filesystem::remove_all(bench_dir());
+  ResultsWriter writer(bench_dir(), {.case_kind = "bench"}, {.flush_interval_s = 1e9, .write_csv = false});
+  const ShipRecord record(writer);
+  double t = 0.0;
+  for (int64_t i = 0; i < state.range(0); ++i) {
+    record.record(writer, t);
+    t += 1e-3;
+    if ((i + 1) % 10000 == 0) writer.flush();
+  }
+  writer.flush();
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (int i = 0; i < 100; ++i) {
+      record.record(writer, t);
+      t += 1e-3;
+    }
+    state.ResumeTiming();
+    writer.flush();
+  }
+}
+BENCHMARK(BM_FlushAfter)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -6,3 +6,8 @@ add_dependencies(cli_test hydroflex_cli)
 add_test(NAME python_post COMMAND ${HYDROFLEX_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
 set_tests_properties(python_post PROPERTIES LABELS "integration;python" TIMEOUT 300
   ENVIRONMENT "HYDROFLEX_CLI=$<TARGET_FILE:hydroflex_cli>;MPLBACKEND=Agg")
+
+# SIGKILL at random moments of `hydroflex run` and two runs into one folder (tests/kill_test.py).
+add_test(NAME cli_kill COMMAND ${HYDROFLEX_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.py)
+set_tests_properties(cli_kill PROPERTIES LABELS "integration;cli" TIMEOUT 300
+  ENVIRONMENT "HYDROFLEX_CLI=$<TARGET_FILE:hydroflex_cli>")

@@ -23,13 +23,12 @@ class BeamModesRun final : public PreparedRun {
 
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();
-    const std::size_t warnings_before = core::warning_count();
     const structure::TimoshenkoBeam beam = build_beam(input_);
     const structure::DryModes modes = structure::compute_dry_modes(beam, count_);
     const structure::RayleighCoefficients damping = beam_damping(input_);
 
-    io::ResultsWriter writer(context.output_directory,
-                             {"beam_modes", case_file_, case_text_, "dry modes of a hull-girder beam"});
+    io::ResultsWriter writer(context.output_directory, {"beam_modes", case_file_, case_text_,
+                                                        "dry modes of a hull-girder beam", input_files()});
     const std::size_t num_modes = modes.size();
     const std::size_t num_nodes = beam.num_nodes();
     writer.add_dimension("mode", num_modes);
@@ -67,11 +66,10 @@ class BeamModesRun final : public PreparedRun {
     writer.add_variable(
         {"mode_energy_fraction", {"mode", "family"}, "1", "share of the strain energy per family"},
         std::move(energy));
-    writer.add_attribute("vertical_stiffness_scale",
-                         fmt::format("{:.17g}", input_.definition.vertical_stiffness_scale));
-    writer.add_attribute("rayleigh_mass_coefficient_per_s", fmt::format("{:.17g}", damping.mass));
-    writer.add_attribute("rayleigh_stiffness_coefficient_s", fmt::format("{:.17g}", damping.stiffness));
-    writer.add_attribute("total_mass_kg", fmt::format("{:.17g}", beam.total_mass()));
+    writer.add_number_attribute("vertical_stiffness_scale", input_.definition.vertical_stiffness_scale);
+    writer.add_number_attribute("rayleigh_mass_coefficient_per_s", damping.mass);
+    writer.add_number_attribute("rayleigh_stiffness_coefficient_s", damping.stiffness);
+    writer.add_number_attribute("total_mass_kg", beam.total_mass());
     {
       std::ofstream csv(context.output_directory / "modes.csv");
       csv << "mode,kind,frequency_hz\n";
@@ -107,7 +105,7 @@ class BeamModesRun final : public PreparedRun {
     }
     summary.notes.push_back("modes: " + list);
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count() - warnings_before;
+    summary.warnings = core::warning_count();
     writer.finish(summary);
     return summary;
   }

@@ -78,7 +78,7 @@ TEST(BeamModesCase, SegmentedExampleHitsItsTargetFrequency) {
   EXPECT_EQ(labels[i], "vertical_bending_2node");
   EXPECT_NEAR(f[i], 4.43, 4.43e-8);  // the scaling iterates to 1e-8 relative
   // Total mass: nine segments (312.608 kg, references.md §2.6) + 4.55 m of 1 kg/m backbone.
-  EXPECT_NEAR(std::stod(results.global_attribute("total_mass_kg")), 312.608 + 4.55, 1e-9);
+  EXPECT_NEAR(results.global_number("total_mass_kg"), 312.608 + 4.55, 1e-9);
   EXPECT_FALSE(summary.notes.empty());
 }
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "hydroflex/core/log.hpp"
@@ -25,7 +26,8 @@ struct RunContext {
   core::Verbosity verbosity = core::Verbosity::normal;
   std::string case_file;  ///< path as the user gave it
   /// `hydroflex run --resume`: continue an interrupted run from its results.nc when the kind can
-  /// (ResultsWriter::Options::resume + resume_from_existing()); kinds that cannot start over.
+  /// (PreparedRun::can_resume; ResultsWriter::Options::resume + resume_from_existing() + the
+  /// checkpoint); kinds that cannot start over.
   bool resume = false;
 };
 
@@ -40,9 +42,18 @@ class PreparedRun {
   virtual ~PreparedRun() = default;
   /// Run and write results; throws core::NumericalError on NaN/divergence.
   virtual core::RunSummary run(const RunContext& context) = 0;
+  /// Whether run() continues an interrupted run when RunContext::resume is set (else it starts over).
+  [[nodiscard]] virtual bool can_resume() const { return false; }
   /// Lines `hydroflex check` prints after validating (to stderr, before "is valid"): estimates
   /// worth knowing before a run, and warnings (lines starting with "warning:"). Cheap: no solve.
   [[nodiscard]] virtual std::vector<std::string> check_report() const { return {}; }
+  /// The files the case refers to (hull, tables, motion records; set by prepare_case): the run
+  /// stores their SHA-256 in results.nc (io::RunMetadata::input_files).
+  [[nodiscard]] const std::vector<std::filesystem::path>& input_files() const { return input_files_; }
+  void set_input_files(std::vector<std::filesystem::path> files) { input_files_ = std::move(files); }
+
+ private:
+  std::vector<std::filesystem::path> input_files_;
 };
 
 /// Reads the kind's keys from the document (recording problems, filling defaults in the resolved

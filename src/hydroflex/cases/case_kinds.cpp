@@ -47,6 +47,7 @@ std::unique_ptr<PreparedRun> prepare_case(io::CaseDocument& doc) {
   doc.throw_if_problems();
   HYDROFLEX_VERIFY(prepared != nullptr,
                    "case kind '" << name << "' returned no run without reporting a problem");
+  prepared->set_input_files(doc.referenced_files());
   return prepared;
 }
 

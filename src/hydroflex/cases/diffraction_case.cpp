@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,9 +37,10 @@ class DiffractionRun final : public PreparedRun {
  public:
   explicit DiffractionRun(DiffractionInput input) : input_(std::move(input)) {}
 
+  [[nodiscard]] bool can_resume() const override { return true; }
+
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();
-    const std::size_t warnings_before = core::warning_count();
     auto setup = make_rankine_setup(input_.rankine);
     rankine::DiffractionOptions options;
     static_cast<rankine::WaveRunOptions&>(options) = setup.wave;
@@ -52,54 +54,43 @@ class DiffractionRun final : public PreparedRun {
     spdlog::info("diffraction: hemisphere a = {} m, {} body + {} free-surface panels per quarter, dt = {} s",
                  radius, setup.hemisphere.body.size(), setup.hemisphere.free_surface.size(),
                  options.time_step);
-    const auto result =
-        rankine::compute_diffraction(setup.hemisphere.body, setup.hemisphere.free_surface, options);
-
-    io::ResultsWriter writer(context.output_directory, {"diffraction", input_.case_file, input_.case_text,
-                                                        "diffraction: exciting forces in regular waves"});
-    const auto nw = static_cast<std::size_t>(result.frequencies.size());
-    const auto nd = result.dofs.size();
-    writer.add_dimension("omega", nw);
+    io::ResultsWriter writer(context.output_directory,
+                             {"diffraction", input_.case_file, input_.case_text,
+                              "diffraction: exciting forces in regular waves", input_files()},
+                             {.resume = context.resume});
+    const auto nd = options.dofs.size();
     writer.add_dimension("dof", nd);
     std::vector<std::string> names;
-    for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
+    for (const auto dof : options.dofs) names.emplace_back(rankine::dof_name(dof));
     writer.add_labels("dof", names);
-    const std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
-    writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"}, omega);
-    writer.add_variable({"ka", {"omega"}, "1", "deep-water wavenumber times body radius"},
-                        ka_of(omega, radius, input_.rankine.gravity));
-    const auto table = [&](const std::vector<std::vector<std::complex<double>>>& x, auto part) {
-      std::vector<double> values;
-      for (const auto& row : x) {
-        for (const auto& v : row) values.push_back(part(v));
-      }
-      return values;
-    };
+    // One record per frequency, appended as soon as every dof is done at it.
+    writer.add_record_dimension({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"});
+    const auto id_ka =
+        writer.add_time_series({"ka", {"omega"}, "1", "deep-water wavenumber times body radius"});
     const char* per_amplitude = "N m-1";
-    writer.add_variable({"exciting_force_magnitude",
-                         {"omega", "dof"},
-                         per_amplitude,
-                         "|X_j| per m of wave amplitude (N/m; N m/m for rotations)"},
-                        table(result.exciting_force, [](std::complex<double> v) { return std::abs(v); }));
-    writer.add_variable(
-        {"exciting_force_phase",
-         {"omega", "dof"},
-         "rad",
-         "arg X_j: F_j(t) = Re[A X_j exp(i omega t)] with the incident crest at the origin at t = 0 "
-         "(zeta_I(0,0,t) = A cos omega t); positive: the force leads the crest"},
-        table(result.exciting_force, [](std::complex<double> v) { return std::arg(v); }));
-    writer.add_variable(
-        {"exciting_force_re", {"omega", "dof"}, per_amplitude, "Re X_j per m of wave amplitude"},
-        table(result.exciting_force, [](std::complex<double> v) { return v.real(); }));
-    writer.add_variable(
-        {"exciting_force_im", {"omega", "dof"}, per_amplitude, "Im X_j per m of wave amplitude"},
-        table(result.exciting_force, [](std::complex<double> v) { return v.imag(); }));
-    writer.add_variable(
-        {"froude_krylov_magnitude",
-         {"omega", "dof"},
-         per_amplitude,
-         "|Froude-Krylov part of X_j| per m of wave amplitude"},
-        table(result.froude_krylov_force, [](std::complex<double> v) { return std::abs(v); }));
+    using Part = double (*)(std::complex<double>);
+    struct ForceVariable {
+      io::ResultsWriter::VariableId id;
+      bool froude_krylov;
+      Part part;
+    };
+    const auto add = [&](const char* name, const char* units, const char* long_name, bool fk, Part part) {
+      return ForceVariable{writer.add_time_series({name, {"omega", "dof"}, units, long_name}), fk, part};
+    };
+    const std::vector<ForceVariable> force_variables{
+        add("exciting_force_magnitude", per_amplitude,
+            "|X_j| per m of wave amplitude (N/m; N m/m for rotations)", false,
+            [](std::complex<double> v) { return std::abs(v); }),
+        add("exciting_force_phase", "rad",
+            "arg X_j: F_j(t) = Re[A X_j exp(i omega t)] with the incident crest at the origin at t = 0 "
+            "(zeta_I(0,0,t) = A cos omega t); positive: the force leads the crest",
+            false, [](std::complex<double> v) { return std::arg(v); }),
+        add("exciting_force_re", per_amplitude, "Re X_j per m of wave amplitude", false,
+            [](std::complex<double> v) { return v.real(); }),
+        add("exciting_force_im", per_amplitude, "Im X_j per m of wave amplitude", false,
+            [](std::complex<double> v) { return v.imag(); }),
+        add("froude_krylov_magnitude", per_amplitude, "|Froude-Krylov part of X_j| per m of wave amplitude",
+            true, [](std::complex<double> v) { return std::abs(v); })};
     std::vector<io::ResultsWriter::VariableId> ids;
     for (const auto& name : names) {
       ids.push_back(writer.add_time_series(
@@ -109,6 +100,48 @@ class DiffractionRun final : public PreparedRun {
            fmt::format("exciting force on {} at the last frequency, wave amplitude A (N; N m for rotations)",
                        name)}));
     }
+    // --resume: the frequencies already in results.nc are skipped (each frequency's run starts from
+    // calm water, independent of the others); with all of them there, the last one runs again for
+    // the time series.
+    const std::vector<double> all_frequencies = options.frequencies;
+    std::size_t done = 0;
+    if (context.resume) {
+      (void)writer.resume_from_existing();
+      done = writer.records("omega");
+      HYDROFLEX_VERIFY(done <= all_frequencies.size(), "more frequencies in results.nc than in the case");
+    }
+    std::size_t heave = nd;  // index of heave among the dofs (nd: none)
+    for (std::size_t d = 0; d < nd; ++d) {
+      if (options.dofs[d] == rankine::RigidDof::heave) heave = d;
+    }
+    // |X3| at the first frequency, for the summary.
+    double first_heave =
+        heave < nd && done > 0 ? writer.recorded_value(force_variables[0].id, 0, heave) : 0.0;
+    const bool append = done < all_frequencies.size();
+    options.frequencies.assign(
+        all_frequencies.begin() + static_cast<std::ptrdiff_t>(append ? done : done - 1),
+        all_frequencies.end());
+    options.on_frequency_done = [&](Eigen::Index w, const rankine::DiffractionResult& so_far) {
+      if (!append) return;
+      if (done == 0 && w == 0 && heave < nd) first_heave = std::abs(so_far.exciting_force[0][heave]);
+      const double omega = so_far.frequencies[w];
+      writer.begin_record("omega", omega);
+      writer.set(id_ka, omega * omega * radius / input_.rankine.gravity);
+      std::vector<double> values(nd);
+      for (const auto& v : force_variables) {
+        const auto& row = (v.froude_krylov ? so_far.froude_krylov_force
+                                           : so_far.exciting_force)[static_cast<std::size_t>(w)];
+        for (std::size_t d = 0; d < nd; ++d) values[d] = v.part(row[d]);
+        writer.set(v.id, values);
+      }
+      writer.end_record();
+      writer.flush();  // a frequency costs seconds: keep every finished one
+    };
+    std::unique_ptr<core::ProgressReporter> progress;
+    options.on_step = progress_callback(progress, "diffraction");
+    const auto result =
+        rankine::compute_diffraction(setup.hemisphere.body, setup.hemisphere.free_surface, options);
+    if (progress) progress->finish();
     for (Eigen::Index n = 0; n < result.times.size(); ++n) {
       writer.begin_step(result.times[n]);
       for (std::size_t d = 0; d < nd; ++d) writer.set(ids[d], result.force_series[d][n]);
@@ -123,15 +156,16 @@ class DiffractionRun final : public PreparedRun {
     summary.notes.push_back(fmt::format("time step {:.4g} s (stability limit {:.4g} s)", options.time_step,
                                         result.stable_time_step));
     const double static_heave = input_.rankine.density * input_.rankine.gravity * core::kPi * radius * radius;
-    for (std::size_t d = 0; d < nd; ++d) {
-      if (result.dofs[d] != rankine::RigidDof::heave) continue;
+    if (heave < nd) {
+      const double w0 = all_frequencies.front();
       summary.notes.push_back(fmt::format("|X3|/(rho g pi a^2) at ka = {:.3g}: {:.4f}",
-                                          omega.front() * omega.front() * radius / input_.rankine.gravity,
-                                          std::abs(result.exciting_force.front()[d]) / static_heave));
+                                          w0 * w0 * radius / input_.rankine.gravity,
+                                          first_heave / static_heave));
     }
-    writer.finish(summary);
+    if (done > 0) summary.notes.push_back(fmt::format("resumed: {} frequencies were in results.nc", done));
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count() - warnings_before;
+    summary.warnings = core::warning_count();
+    writer.finish(summary);
     summary.notes.push_back("results: " + writer.path().string());
     return summary;
   }
@@ -145,8 +179,7 @@ class DiffractionRun final : public PreparedRun {
 std::unique_ptr<PreparedRun> prepare_diffraction(io::CaseDocument& doc, io::CaseNode root) {
   DiffractionInput in;
   in.case_file = doc.display_name();
-  in.case_text = doc.resolved_text();
-  in.rankine = read_rankine_case_input(root, "diffraction");
+  in.rankine = read_rankine_case_input(root, "diffraction", false);
   if (in.rankine.duration) {
     root.problem("time",
                  "diffraction takes no `time.duration`: each frequency runs waves.ramp_periods + "
@@ -157,6 +190,7 @@ std::unique_ptr<PreparedRun> prepare_diffraction(io::CaseDocument& doc, io::Case
   in.waves = read_waves(waves, in.rankine.settings.radius, in.rankine.gravity, kDefaultKa, 3.0, 4.0);
   waves.finish();
   if (!doc.ok()) return nullptr;
+  in.case_text = doc.resolved_text();  // after every key is read: the resolved case, defaults included
   return std::make_unique<DiffractionRun>(std::move(in));
 }
 

@@ -24,8 +24,8 @@ class HydrostaticsRun final : public PreparedRun {
 
   core::RunSummary run(const RunContext& context) override {
     const FloatingHull floating = float_hull(hull_, condition_, water_);
-    io::ResultsWriter writer(context.output_directory,
-                             {"hydrostatics", context.case_file, case_text_, "hydrostatics of a hull"});
+    io::ResultsWriter writer(context.output_directory, {"hydrostatics", context.case_file, case_text_,
+                                                        "hydrostatics of a hull", input_files()});
     for (const auto& entry : hydrostatics_entries(floating))
       writer.add_variable({entry.key, {}, entry.units, entry.long_name}, {entry.value});
     if (floating.equilibrium) {

@@ -8,6 +8,8 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,9 +45,10 @@ class MotionsRun final : public PreparedRun {
  public:
   explicit MotionsRun(MotionsInput input) : input_(std::move(input)) {}
 
+  [[nodiscard]] bool can_resume() const override { return !input_.decay; }
+
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();
-    const std::size_t warnings_before = core::warning_count();
     auto setup = make_rankine_setup(input_.rankine);
     const double radius = input_.rankine.settings.radius;
     const double rho = input_.rankine.density, g = input_.rankine.gravity;
@@ -78,53 +81,58 @@ class MotionsRun final : public PreparedRun {
     spdlog::info("motions: hemisphere a = {} m, {} body + {} free-surface panels per quarter, dt = {} s, {}",
                  radius, setup.hemisphere.body.size(), setup.hemisphere.free_surface.size(),
                  options.time_step, input_.decay ? "free decay" : "regular waves");
-    const auto result =
-        rankine::compute_motions(setup.hemisphere.body, setup.hemisphere.free_surface, options);
-
-    io::ResultsWriter writer(context.output_directory,
-                             {"motions", input_.case_file, input_.case_text,
-                              input_.decay ? "motions: free decay" : "motions: response in regular waves"});
-    const auto nd = result.dofs.size();
+    io::ResultsWriter writer(
+        context.output_directory,
+        {"motions", input_.case_file, input_.case_text,
+         input_.decay ? "motions: free decay" : "motions: response in regular waves", input_files()},
+        {.resume = context.resume && can_resume()});
+    const auto nd = options.dofs.size();
     std::vector<std::string> names;
-    for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
+    for (const auto dof : options.dofs) names.emplace_back(rankine::dof_name(dof));
     writer.add_dimension("dof", nd);
     writer.add_labels("dof", names);
+    std::function<void(Eigen::Index, const rankine::MotionResult&)> record_frequency;
     if (!input_.decay) {
-      const auto nw = static_cast<std::size_t>(result.frequencies.size());
-      writer.add_dimension("omega", nw);
-      const std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
-      writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"}, omega);
-      writer.add_variable({"ka", {"omega"}, "1", "deep-water wavenumber times body radius"},
-                          ka_of(omega, radius, g));
-      const auto table = [&](auto part) {
-        std::vector<double> values;
-        for (const auto& row : result.rao) {
-          for (const auto& v : row) values.push_back(part(v));
+      // One record per frequency, appended as soon as every dof is done at it.
+      writer.add_record_dimension({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"});
+      const auto id_ka =
+          writer.add_time_series({"ka", {"omega"}, "1", "deep-water wavenumber times body radius"});
+      using Part = double (*)(std::complex<double>);
+      std::vector<std::pair<io::ResultsWriter::VariableId, Part>> rao_variables;
+      rao_variables.emplace_back(
+          writer.add_time_series({"rao_magnitude",
+                                  {"omega", "dof"},
+                                  "m m-1",
+                                  "|xi_j| per m of wave amplitude (rad/m for rotations)"}),
+          [](std::complex<double> v) { return std::abs(v); });
+      rao_variables.emplace_back(
+          writer.add_time_series(
+              {"rao_phase",
+               {"omega", "dof"},
+               "rad",
+               "arg xi_j: q_j(t) = Re[A xi_j exp(i omega t)] with zeta_I(0,0,t) = A cos omega t"}),
+          [](std::complex<double> v) { return std::arg(v); });
+      rao_variables.emplace_back(writer.add_time_series({"rao_re", {"omega", "dof"}, "m m-1", "Re xi_j"}),
+                                 [](std::complex<double> v) { return v.real(); });
+      rao_variables.emplace_back(writer.add_time_series({"rao_im", {"omega", "dof"}, "m m-1", "Im xi_j"}),
+                                 [](std::complex<double> v) { return v.imag(); });
+      record_frequency = [&writer, id_ka, rao_variables, nd, radius, g](Eigen::Index w,
+                                                                        const rankine::MotionResult& so_far) {
+        const double omega = so_far.frequencies[w];
+        writer.begin_record("omega", omega);
+        writer.set(id_ka, omega * omega * radius / g);
+        std::vector<double> values(nd);
+        for (const auto& [id, part] : rao_variables) {
+          for (std::size_t d = 0; d < nd; ++d) values[d] = part(so_far.rao[static_cast<std::size_t>(w)][d]);
+          writer.set(id, values);
         }
-        return values;
+        writer.end_record();
+        writer.flush();  // a frequency costs seconds: keep every finished one
       };
-      writer.add_variable({"rao_magnitude",
-                           {"omega", "dof"},
-                           "m m-1",
-                           "|xi_j| per m of wave amplitude (rad/m for rotations)"},
-                          table([](std::complex<double> v) { return std::abs(v); }));
-      writer.add_variable({"rao_phase",
-                           {"omega", "dof"},
-                           "rad",
-                           "arg xi_j: q_j(t) = Re[A xi_j exp(i omega t)] with zeta_I(0,0,t) = A cos omega t"},
-                          table([](std::complex<double> v) { return std::arg(v); }));
-      writer.add_variable({"rao_re", {"omega", "dof"}, "m m-1", "Re xi_j"},
-                          table([](std::complex<double> v) { return v.real(); }));
-      writer.add_variable({"rao_im", {"omega", "dof"}, "m m-1", "Im xi_j"},
-                          table([](std::complex<double> v) { return v.imag(); }));
     }
-    writer.add_variable(
-        {"added_mass_inf", {"dof", "dof"}, "kg", "infinite-frequency added mass a0 (SI)"},
-        std::vector<double>(result.added_mass_infinite.data(),
-                            result.added_mass_infinite.data() + result.added_mass_infinite.size()));
     std::vector<io::ResultsWriter::VariableId> motion_ids, velocity_ids;
     for (std::size_t d = 0; d < nd; ++d) {
-      const bool rotation = static_cast<int>(result.dofs[d]) >= 3;
+      const bool rotation = static_cast<int>(options.dofs[d]) >= 3;
       motion_ids.push_back(writer.add_time_series({fmt::format("motion_{}", names[d]),
                                                    {"time"},
                                                    rotation ? "rad" : "m",
@@ -134,6 +142,36 @@ class MotionsRun final : public PreparedRun {
                                                      rotation ? "rad s-1" : "m s-1",
                                                      fmt::format("{} velocity", names[d])}));
     }
+    if (!input_.decay) {
+      // --resume: the frequencies already in results.nc are skipped (each frequency's run starts
+      // from rest in calm water); with all of them there, the last one runs again for the series.
+      const std::vector<double> all_frequencies = options.frequencies;
+      std::size_t resumed_frequencies = 0;
+      if (can_resume() && context.resume) {
+        (void)writer.resume_from_existing();
+        resumed_frequencies = writer.records("omega");
+        HYDROFLEX_VERIFY(resumed_frequencies <= all_frequencies.size(),
+                         "more frequencies in results.nc than in the case");
+      }
+      const bool append = resumed_frequencies < all_frequencies.size();
+      options.frequencies.assign(
+          all_frequencies.begin() +
+              static_cast<std::ptrdiff_t>(append ? resumed_frequencies : resumed_frequencies - 1),
+          all_frequencies.end());
+      options.on_frequency_done = [&record_frequency, append](Eigen::Index w,
+                                                              const rankine::MotionResult& so_far) {
+        if (append) record_frequency(w, so_far);
+      };
+    }
+    std::unique_ptr<core::ProgressReporter> progress;
+    options.on_step = progress_callback(progress, "motions");
+    const auto result =
+        rankine::compute_motions(setup.hemisphere.body, setup.hemisphere.free_surface, options);
+    if (progress) progress->finish();
+    writer.add_variable(
+        {"added_mass_inf", {"dof", "dof"}, "kg", "infinite-frequency added mass a0 (SI)"},
+        std::vector<double>(result.added_mass_infinite.data(),
+                            result.added_mass_infinite.data() + result.added_mass_infinite.size()));
     for (Eigen::Index n = 0; n < result.times.size(); ++n) {
       writer.begin_step(result.times[n]);
       for (std::size_t d = 0; d < nd; ++d) {
@@ -163,9 +201,9 @@ class MotionsRun final : public PreparedRun {
         }
       }
     }
-    writer.finish(summary);
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count() - warnings_before;
+    summary.warnings = core::warning_count();
+    writer.finish(summary);
     summary.notes.push_back("results: " + writer.path().string());
     return summary;
   }
@@ -189,8 +227,7 @@ Vec3 read_vector(io::CaseNode& node, const char* key, const Vec3& default_value,
 std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode root) {
   MotionsInput in;
   in.case_file = doc.display_name();
-  in.case_text = doc.resolved_text();
-  in.rankine = read_rankine_case_input(root, "motions");
+  in.rankine = read_rankine_case_input(root, "motions", root.has("decay"));
   in.dofs = read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave});
   const double a = std::isfinite(in.rankine.settings.radius) ? in.rankine.settings.radius : 1.0;
   // Defaults: a uniform solid hemisphere of the displaced mass (floating equilibrium).
@@ -244,6 +281,7 @@ std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode
     waves.finish();
   }
   if (!doc.ok()) return nullptr;
+  in.case_text = doc.resolved_text();  // after every key is read: the resolved case, defaults included
   return std::make_unique<MotionsRun>(std::move(in));
 }
 

@@ -141,7 +141,8 @@ class RadiationRun final : public PreparedRun {
 
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();
-    const std::size_t warnings_before = core::warning_count();
+    io::ResultsWriter writer(context.output_directory, {"radiation", input_.case_file, input_.case_text,
+                                                        "radiation: added mass and damping"});
     auto setup = rankine::hemisphere_radiation_setup(input_.settings, input_.gravity);
     auto& options = setup.options;
     options.dofs = input_.dofs;
@@ -170,10 +171,12 @@ class RadiationRun final : public PreparedRun {
         "radiation: hemisphere a = {} m, {} body + {} free-surface panels per quarter, dt = {} s, {} s",
         input_.settings.radius, setup.body.size(), setup.free_surface.size(), options.time_step,
         options.duration);
+    // A(ω) and B(ω) come from one Fourier transform of the complete impulse responses: results.nc
+    // is written when the marching ends; the progress bar covers the marching.
+    std::unique_ptr<core::ProgressReporter> progress;
+    options.on_step = progress_callback(progress, "radiation");
     const rankine::RadiationResult result = compute(setup, options);
-
-    io::ResultsWriter writer(context.output_directory, {"radiation", input_.case_file, input_.case_text,
-                                                        "radiation: added mass and damping"});
+    if (progress) progress->finish();
     write_radiation_results(writer, result, {"ka", "deep-water wavenumber times body radius"},
                             input_.settings.radius, input_.gravity);
     const auto nd = result.dofs.size();
@@ -193,9 +196,9 @@ class RadiationRun final : public PreparedRun {
       summary.notes.push_back(
           fmt::format("A_inf {} / (rho V) = {:.4f}", names[d], result.added_mass_infinite(i, i) / rho_v));
     }
-    writer.finish(summary);
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count() - warnings_before;
+    summary.warnings = core::warning_count();
+    writer.finish(summary);
     summary.notes.push_back("results: " + writer.path().string());
     if (snapshots) {
       summary.notes.push_back(fmt::format("free-surface snapshots: {} ({} times, every {:.4g} s)",
@@ -325,9 +328,8 @@ std::unique_ptr<PreparedRun> prepare_radiation(io::CaseDocument& doc, io::CaseNo
   if (root.has("hull")) return prepare_hull_radiation(doc, root);
   RadiationInput in;
   in.case_file = doc.display_name();
-  in.case_text = doc.resolved_text();
   // body, water, panels, free_surface, time: the keys shared with diffraction and motions.
-  const RankineCaseInput common = read_rankine_case_input(root, "radiation");
+  const RankineCaseInput common = read_rankine_case_input(root, "radiation", true);
   in.settings = common.settings;
   in.density = common.density;
   in.gravity = common.gravity;
@@ -336,11 +338,18 @@ std::unique_ptr<PreparedRun> prepare_radiation(io::CaseDocument& doc, io::CaseNo
   in.beach_strength = common.beach_strength;
   in.allow_unstable_time_step = common.allow_unstable_time_step;
   in.dofs = read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave});
-  in.frequencies = root.number_list("frequencies", io::NumberRange::positive());
+  const bool resolved_ok = std::isfinite(in.settings.radius) && in.settings.radius > 0.0 &&
+                           std::isfinite(in.gravity) && in.gravity > 0.0;
+  in.frequencies = root.number_list_with_default(
+      "frequencies",
+      resolved_ok ? rankine::default_hemisphere_frequencies(in.settings.radius, in.gravity)
+                  : std::vector<double>{},
+      io::NumberRange::positive());
   auto output = root.section("output");
   in.snapshot_interval = output.number("snapshot_interval", 0.0, io::NumberRange::non_negative(), "s");
   output.finish();
   if (!doc.ok()) return nullptr;
+  in.case_text = doc.resolved_text();  // after every key is read: the resolved case, defaults included
   return std::make_unique<RadiationRun>(std::move(in));
 }
 

@@ -3,12 +3,15 @@
 #include "hydroflex/cases/radiation_hull.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "hydroflex/cases/hull_block.hpp"
 #include "hydroflex/cases/radiation_case.hpp"
@@ -172,7 +175,9 @@ class HullRadiationRun final : public PreparedRun {
 
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();
-    const std::size_t warnings_before = core::warning_count();
+    io::ResultsWriter writer(context.output_directory,
+                             {"radiation", input_.case_file, input_.case_text,
+                              "radiation: added mass and damping of a hull", input_files()});
     const FloatingHull floating = float_hull(input_.hull, input_.condition, input_.water);
     // Rotations about the hydrostatic reference point (hydrostatics.reference_x) on the waterplane.
     const double x_ref = floating.hydrostatics.reference_x;
@@ -203,14 +208,29 @@ class HullRadiationRun final : public PreparedRun {
         "radiation: hull {}, L = {:.4g} m, {} body + {} free-surface panels (half), dt = {:.4g} s, {:.4g} s",
         floating.hull.mesh.name(), length, setup.body.size(), setup.free_surface.size(), options.time_step,
         options.duration);
+    // Defaults known only now (time step and duration from the grid, frequencies from the
+    // waterline length) go into the resolved case of results.nc and case.resolved.yaml.
+    std::vector<std::pair<std::string, std::string>> resolved;
+    if (!(input_.settings.time_step > 0.0))
+      resolved.emplace_back("time.time_step", fmt::format("{}", options.time_step));
+    if (!(input_.settings.duration > 0.0))
+      resolved.emplace_back("time.duration", fmt::format("{}", options.duration));
+    if (input_.frequencies.empty())
+      resolved.emplace_back("frequencies", fmt::format("[{}]", fmt::join(options.frequencies, ", ")));
+    if (!resolved.empty()) {
+      const std::string text = io::with_resolved_values(input_.case_text, resolved);
+      writer.set_case_text(text);
+      std::ofstream(context.output_directory / "case.resolved.yaml") << text;
+    }
+    std::unique_ptr<core::ProgressReporter> progress;
+    options.on_step = progress_callback(progress, "radiation");
     rankine::RadiationResult result;
     try {
       result = rankine::compute_radiation(setup.body, setup.free_surface, options);
     } catch (const core::InputError& e) {
       throw_on_case_keys(e, input_.case_file);
     }
-    io::ResultsWriter writer(context.output_directory, {"radiation", input_.case_file, input_.case_text,
-                                                        "radiation: added mass and damping of a hull"});
+    if (progress) progress->finish();
     write_radiation_results(writer, result, {"kL", "deep-water wavenumber times waterline length"}, length,
                             input_.water.gravity);
     core::RunSummary summary;
@@ -231,9 +251,9 @@ class HullRadiationRun final : public PreparedRun {
       summary.notes.push_back(fmt::format("A_inf {} = {:.6g} (SI)", rankine::dof_name(result.dofs[d]),
                                           result.added_mass_infinite(i, i)));
     }
-    writer.finish(summary);
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count() - warnings_before;
+    summary.warnings = core::warning_count();
+    writer.finish(summary);
     summary.notes.push_back("results: " + writer.path().string());
     return summary;
   }
@@ -254,7 +274,6 @@ class HullRadiationRun final : public PreparedRun {
 std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::CaseNode root) {
   HullRadiationInput in;
   in.case_file = doc.display_name();
-  in.case_text = doc.resolved_text();
   if (root.has("body")) root.problem("body", "give either `body:` (built-in shape) or `hull:`, not both");
   in.hull = read_hull_block(root.required_section("hull"));
   in.condition = read_condition_block(root.required_section("condition"), doc.display_name());
@@ -287,6 +306,7 @@ std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::C
   in.frequencies = root.number_list("frequencies", io::NumberRange::positive());
   for (const char* key : {"mesh", "sections"}) root.accept(key);  // `hydroflex mesh` blocks
   if (!doc.ok()) return nullptr;
+  in.case_text = doc.resolved_text();  // after every key is read: the resolved case, defaults included
   return std::make_unique<HullRadiationRun>(std::move(in));
 }
 

@@ -8,7 +8,7 @@
 
 namespace hydroflex::cases {
 
-RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind) {
+RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind, bool uses_duration) {
   RankineCaseInput in;
   const rankine::HemisphereRadiationSettings defaults;
   auto& s = in.settings;
@@ -50,12 +50,18 @@ RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind) {
   s.radial_size_ratio =
       fs.number("radial_size_ratio", defaults.radial_size_ratio, io::NumberRange::open(0.0, 4.0));
   s.beach_start = fs.number("beach_start", defaults.beach_start, io::NumberRange::open(0.0, 1.0));
-  in.beach_strength = fs.optional_number("beach_strength", io::NumberRange::non_negative(), "1/s");
+  // Time scale √(a/g) of the defaults (as hemisphere_radiation_setup computes it).
+  const bool gravity_ok = std::isfinite(in.gravity) && in.gravity > 0.0;
+  const double time_scale = radius_ok && gravity_ok ? std::sqrt(s.radius / in.gravity) : 1.0;
+  in.beach_strength = fs.number("beach_strength", defaults.beach_strength / time_scale,
+                                io::NumberRange::non_negative(), "1/s");
   s.filter_interval = static_cast<int>(fs.integer("filter_interval", defaults.filter_interval, 0, 100000));
   fs.finish();
   auto time = root.section("time");
-  in.time_step = time.optional_number("time_step", io::NumberRange::positive(), "s");
-  in.duration = time.optional_number("duration", io::NumberRange::positive(), "s");
+  in.time_step = time.number("time_step", defaults.time_step * time_scale, io::NumberRange::positive(), "s");
+  in.duration = uses_duration ? std::optional<double>(time.number("duration", defaults.duration * time_scale,
+                                                                  io::NumberRange::positive(), "s"))
+                              : time.optional_number("duration", io::NumberRange::positive(), "s");
   in.allow_unstable_time_step = time.boolean("allow_unstable_time_step", false);
   time.finish();
   return in;
@@ -90,7 +96,7 @@ WavesInput read_waves(io::CaseNode& waves, double radius, double gravity,
   if (has_frequencies) {
     w.frequencies = waves.number_list("frequencies", io::NumberRange::positive(), 1);
   } else {
-    const auto ka = has_ka ? waves.number_list("ka", io::NumberRange::positive(), 1) : default_ka;
+    const auto ka = waves.number_list_with_default("ka", default_ka, io::NumberRange::positive());
     for (const double k : ka) w.frequencies.push_back(std::sqrt(k * gravity / (radius_ok ? radius : 1.0)));
   }
   w.ramp_periods = waves.number("ramp_periods", default_ramp_periods, io::NumberRange::closed(0.0, 1000.0));
@@ -114,6 +120,15 @@ std::vector<double> ka_of(const std::vector<double>& omega, double radius, doubl
   std::vector<double> ka;
   for (const double w : omega) ka.push_back(w * w * radius / gravity);
   return ka;
+}
+
+std::function<void(long long, long long)> progress_callback(std::unique_ptr<core::ProgressReporter>& progress,
+                                                            std::string label) {
+  return [&progress, label = std::move(label)](long long done, long long total) {
+    if (!progress)
+      progress = std::make_unique<core::ProgressReporter>(static_cast<std::size_t>(total), label);
+    progress->update(static_cast<std::size_t>(done));
+  };
 }
 
 }  // namespace hydroflex::cases

@@ -5,10 +5,13 @@
 /// time.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "hydroflex/core/run_summary.hpp"
 #include "hydroflex/io/case_reader.hpp"
 #include "hydroflex/rankine/diffraction_solver.hpp"
 #include "hydroflex/rankine/hemisphere_radiation.hpp"
@@ -26,8 +29,10 @@ struct RankineCaseInput {
 };
 
 /// Reads `body`, `water`, `panels`, `free_surface` and `time` (problems recorded on the nodes;
-/// `kind` names the case kind in messages).
-[[nodiscard]] RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind);
+/// `kind` names the case kind in messages). The defaults that scale with √(a/g) (time step, beach
+/// strength and, when `uses_duration`, the duration) are written into the resolved tree.
+[[nodiscard]] RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind,
+                                                       bool uses_duration);
 
 /// Reads `dofs` (names; `defaults` when the key is absent).
 [[nodiscard]] std::vector<rankine::RigidDof> read_rankine_dofs(
@@ -52,6 +57,11 @@ struct RankineCaseSetup {
   rankine::WaveRunOptions wave;
 };
 [[nodiscard]] RankineCaseSetup make_rankine_setup(const RankineCaseInput& input);
+
+/// A solver progress callback (done, total steps) that shows `progress` (created at the first call,
+/// when the total is known) with the label given.
+[[nodiscard]] std::function<void(long long, long long)> progress_callback(
+    std::unique_ptr<core::ProgressReporter>& progress, std::string label);
 
 /// ω² a / g of each frequency.
 [[nodiscard]] std::vector<double> ka_of(const std::vector<double>& omega, double radius, double gravity);

@@ -5,9 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
@@ -93,16 +95,19 @@ class WaterEntryRun final : public PreparedRun {
  public:
   explicit WaterEntryRun(WaterEntryInput input) : input_(std::move(input)) {}
 
+  [[nodiscard]] bool can_resume() const override { return true; }
+
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();
-    const std::size_t warnings_before = core::warning_count();
     auto table = std::make_shared<const slamming::ContactPointTable>(*input_.contour, input_.table_options);
     const double table_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     slamming::SlammingSection section(table, input_.density, input_.gravity, input_.pressure_sensors,
                                       input_.force_sensors);
-    io::ResultsWriter writer(context.output_directory,
-                             {"water_entry", input_.case_file, input_.case_text, "2-D GWM water entry"});
+    io::ResultsWriter writer(
+        context.output_directory,
+        {"water_entry", input_.case_file, input_.case_text, "2-D GWM water entry", input_files()},
+        {.resume = context.resume});
     const std::size_t num_p = input_.pressure_sensors.size();
     const std::size_t num_f = input_.force_sensors.size();
     // Table of the preprocessed solution (contact point discretisation).
@@ -179,63 +184,112 @@ class WaterEntryRun final : public PreparedRun {
     }
     const auto& motion = input_.motion;
     const auto total_steps = static_cast<std::size_t>(std::ceil(motion.duration / motion.time_step));
-    core::ProgressReporter progress(total_steps, "water entry");
     double peak_force = 0.0, peak_force_time = 0.0, peak_impact = 0.0, peak_added = 0.0, peak_pressure = 0.0;
     double peak_pressure_time = 0.0, max_c = 0.0, min_added = 0.0;
-    std::string last_phase = "dry";
-    std::string separation_note;
-    std::size_t step = 0;
-    const auto steps = slamming::run_water_entry(section, motion, [&](const slamming::WaterEntrySample& s) {
-      const auto& l = *s.loads;
-      writer.begin_step(s.time);
-      writer.set(id_h, s.state.penetration);
-      writer.set(id_v, s.state.velocity);
-      writer.set(id_a, s.state.acceleration);
-      const double c = l.phase == slamming::SlammingPhase::entering
-                           ? l.contact_half_width
-                           : table->contour().half_width_at_height(std::max(s.state.penetration, 0.0));
-      writer.set(id_c, c);
-      writer.set(id_f, l.vertical_force);
-      writer.set(id_fi, l.vertical_force_impact);
-      writer.set(id_fa, l.vertical_force_added_mass);
-      writer.set(id_fh, l.vertical_force_hydrostatic);
-      writer.set(id_ma, l.added_mass);
-      writer.set(id_pmax, l.max_pressure);
-      writer.set(id_pmax_s, l.max_pressure_girth);
-      if (num_p > 0) {
-        writer.set(id_sp[0], l.sensor_pressure);
-        writer.set(id_sp[1], l.sensor_pressure_impact);
-        writer.set(id_sp[2], l.sensor_pressure_added_mass);
-        writer.set(id_sp[3], l.sensor_pressure_hydrostatic);
+    bool last_entering = false;  // the previous step's phase was "entering"
+    constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+    double separation_time = kNone, separation_penetration = kNone;
+    // Checkpoint after each step: motion state, the section's event state and the summary so far,
+    // stored with the records (ResultsWriter::set_checkpoint), so a resumed run is bitwise the same.
+    const auto checkpoint = [&](const slamming::SectionState& state) {
+      const auto event = section.event_state();
+      return std::vector<double>{state.penetration,
+                                 state.velocity,
+                                 state.acceleration,
+                                 event.active ? 1.0 : 0.0,
+                                 event.separated ? 1.0 : 0.0,
+                                 event.start_penetration,
+                                 event.previous_penetration,
+                                 peak_force,
+                                 peak_force_time,
+                                 peak_impact,
+                                 peak_added,
+                                 min_added,
+                                 peak_pressure,
+                                 peak_pressure_time,
+                                 max_c,
+                                 last_entering ? 1.0 : 0.0,
+                                 separation_time,
+                                 separation_penetration};
+    };
+    constexpr std::size_t kCheckpointSize = 18;
+    std::optional<slamming::WaterEntryCheckpoint> resume_from;
+    if (context.resume && writer.resume_from_existing() > 0) {
+      const auto& c = writer.resumed_checkpoint();
+      if (c.size() != kCheckpointSize) {
+        throw core::InputError(writer.path().string(), 0, "checkpoint",
+                               fmt::format("expected a water_entry checkpoint of {} numbers, found {}: run "
+                                           "without --resume to start over",
+                                           kCheckpointSize, c.size()));
       }
-      if (num_f > 0) {
-        writer.set(id_sf[0], l.sensor_force);
-        writer.set(id_sf[1], l.sensor_force_impact);
-        writer.set(id_sf[2], l.sensor_force_added_mass);
-        writer.set(id_sf[3], l.sensor_force_hydrostatic);
-      }
-      writer.end_step();
-      if (l.vertical_force > peak_force) {
-        peak_force = l.vertical_force;
-        peak_force_time = s.time;
-      }
-      peak_impact = std::max(peak_impact, l.vertical_force_impact);
-      peak_added = std::max(peak_added, l.vertical_force_added_mass);
-      min_added = std::min(min_added, l.vertical_force_added_mass);
-      if (l.max_pressure > peak_pressure) {
-        peak_pressure = l.max_pressure;
-        peak_pressure_time = s.time;
-      }
-      max_c = std::max(max_c, l.contact_half_width);
-      const std::string phase(slamming::to_string(l.phase));
-      if (phase == "separated" && last_phase == "entering") {
-        separation_note =
-            fmt::format("slamming event ended at t = {:.6g} s, h = {:.6g} m: flow separation at the {}",
-                        s.time, s.state.penetration, table->contour().separation_reason());
-      }
-      last_phase = phase;
-      progress.update(step++);
-    });
+      resume_from = slamming::WaterEntryCheckpoint{
+          writer.steps() - 1, {c[0], c[1], c[2]}, {c[3] != 0.0, c[4] != 0.0, c[5], c[6]}};
+      peak_force = c[7];
+      peak_force_time = c[8];
+      peak_impact = c[9];
+      peak_added = c[10];
+      min_added = c[11];
+      peak_pressure = c[12];
+      peak_pressure_time = c[13];
+      max_c = c[14];
+      last_entering = c[15] != 0.0;
+      separation_time = c[16];
+      separation_penetration = c[17];
+    }
+    core::ProgressReporter progress(total_steps, "water entry");
+    const auto steps = slamming::run_water_entry(
+        section, motion,
+        [&](const slamming::WaterEntrySample& s) {
+          const auto& l = *s.loads;
+          writer.begin_step(s.time);
+          writer.set(id_h, s.state.penetration);
+          writer.set(id_v, s.state.velocity);
+          writer.set(id_a, s.state.acceleration);
+          const double c = l.phase == slamming::SlammingPhase::entering
+                               ? l.contact_half_width
+                               : table->contour().half_width_at_height(std::max(s.state.penetration, 0.0));
+          writer.set(id_c, c);
+          writer.set(id_f, l.vertical_force);
+          writer.set(id_fi, l.vertical_force_impact);
+          writer.set(id_fa, l.vertical_force_added_mass);
+          writer.set(id_fh, l.vertical_force_hydrostatic);
+          writer.set(id_ma, l.added_mass);
+          writer.set(id_pmax, l.max_pressure);
+          writer.set(id_pmax_s, l.max_pressure_girth);
+          if (num_p > 0) {
+            writer.set(id_sp[0], l.sensor_pressure);
+            writer.set(id_sp[1], l.sensor_pressure_impact);
+            writer.set(id_sp[2], l.sensor_pressure_added_mass);
+            writer.set(id_sp[3], l.sensor_pressure_hydrostatic);
+          }
+          if (num_f > 0) {
+            writer.set(id_sf[0], l.sensor_force);
+            writer.set(id_sf[1], l.sensor_force_impact);
+            writer.set(id_sf[2], l.sensor_force_added_mass);
+            writer.set(id_sf[3], l.sensor_force_hydrostatic);
+          }
+          if (l.vertical_force > peak_force) {
+            peak_force = l.vertical_force;
+            peak_force_time = s.time;
+          }
+          peak_impact = std::max(peak_impact, l.vertical_force_impact);
+          peak_added = std::max(peak_added, l.vertical_force_added_mass);
+          min_added = std::min(min_added, l.vertical_force_added_mass);
+          if (l.max_pressure > peak_pressure) {
+            peak_pressure = l.max_pressure;
+            peak_pressure_time = s.time;
+          }
+          max_c = std::max(max_c, l.contact_half_width);
+          if (l.phase == slamming::SlammingPhase::separated && last_entering) {
+            separation_time = s.time;
+            separation_penetration = s.state.penetration;
+          }
+          last_entering = l.phase == slamming::SlammingPhase::entering;
+          writer.set_checkpoint(checkpoint(s.state));
+          writer.end_step();
+          progress.update(s.step);
+        },
+        resume_from);
     progress.finish();
     core::RunSummary summary;
     summary.case_kind = "water_entry";
@@ -254,10 +308,15 @@ class WaterEntryRun final : public PreparedRun {
     summary.notes.push_back(
         fmt::format("peak pressure {:.6g} Pa at t = {:.6g} s; largest wetted half-width {:.6g} m",
                     peak_pressure, peak_pressure_time, max_c));
-    if (!separation_note.empty()) summary.notes.push_back(separation_note);
+    if (std::isfinite(separation_time)) {
+      summary.notes.push_back(
+          fmt::format("slamming event ended at t = {:.6g} s, h = {:.6g} m: flow separation at the {}",
+                      separation_time, separation_penetration, table->contour().separation_reason()));
+    }
+    if (resume_from) summary.notes.push_back(fmt::format("resumed after step {}", resume_from->step));
     for (const auto& s : input_.substitutions) summary.notes.push_back("contour: " + s);
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count() - warnings_before;
+    summary.warnings = core::warning_count();
     writer.finish(summary);
     return summary;
   }

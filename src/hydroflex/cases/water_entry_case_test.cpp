@@ -3,12 +3,21 @@
 #include "hydroflex/cases/water_entry_case.hpp"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
+#include <thread>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/io/results_writer.hpp"
 
 namespace hydroflex::cases {
 namespace {
@@ -114,6 +123,102 @@ TEST(WaterEntryCase, ConstantSpeedRunWritesResultsWithTheGwmForce) {
     }
   }
   EXPECT_TRUE(found);
+}
+
+const std::string kLongFreeFall =
+    "case: water_entry\nsection: {shape: wedge, deadrise_deg: 30, half_breadth: 0.5}\n"
+    "motion: {type: free_fall, drop_height: 0.2, mass_per_length: 60, duration: 0.06, time_step: 0.000002}\n"
+    "sensors: [{name: P1, girth: 0.1}]\n";
+
+// Not a test by itself: the run that KilledRunResumesToTheUninterruptedResults starts in a fresh
+// process (exec of this program, so that no OpenMP thread pool crosses a fork) and kills.
+TEST(WaterEntryCase, DISABLED_RunToBeKilled) {
+  const char* dir = std::getenv("HYDROFLEX_KILLED_RUN_DIR");
+  ASSERT_NE(dir, nullptr);
+  auto doc = io::CaseDocument::parse(kLongFreeFall, "case.yaml", kOut);
+  auto prepared = prepare_case(doc);
+  RunContext context;
+  context.output_directory = dir;
+  (void)prepared->run(context);
+}
+
+// A run killed (SIGKILL) at a random moment and continued with resume gives results.nc bitwise
+// equal to an uninterrupted run's, and a changed case is refused with the key that differs.
+TEST(WaterEntryCase, KilledRunResumesToTheUninterruptedResults) {
+  const std::string& text = kLongFreeFall;
+  const auto killed_dir = kOut / "killed";
+  const auto whole_dir = kOut / "whole";
+  std::filesystem::remove_all(killed_dir);
+  std::filesystem::remove_all(whole_dir);
+  setenv("HYDROFLEX_FLUSH_INTERVAL_S", "0.01", 1);
+  setenv("HYDROFLEX_KILLED_RUN_DIR", killed_dir.c_str(), 1);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl("/proc/self/exe", "water_entry_case_test", "--gtest_also_run_disabled_tests",
+          "--gtest_filter=WaterEntryCase.DISABLED_RunToBeKilled", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::mt19937 random(static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
+  std::this_thread::sleep_for(
+      std::chrono::milliseconds(std::uniform_int_distribution<int>(300, 1500)(random)));
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  const auto run = [&](const std::filesystem::path& dir, bool resume, const std::string& case_text) {
+    auto doc = io::CaseDocument::parse(case_text, "case.yaml", kOut);
+    auto prepared = prepare_case(doc);
+    RunContext context;
+    context.output_directory = dir;
+    context.resume = resume;
+    return prepared->run(context);
+  };
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before the kill: make it longer";
+  std::size_t killed_steps = 0;
+  {
+    io::ResultsFile killed(killed_dir / "results.nc");
+    ASSERT_EQ(killed.global_attribute("status"), "incomplete");
+    killed_steps = killed.dimension("time");
+  }
+  // A changed case is refused, naming the key.
+  std::string changed = text;
+  changed.replace(changed.find("drop_height: 0.2"), 16, "drop_height: 0.3");
+  try {
+    (void)run(killed_dir, true, changed);
+    if (killed_steps > 0) {
+      ADD_FAILURE() << "a changed case was resumed";
+    }
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.problems().front().key_path, "motion.drop_height");
+  }
+  const auto resumed = run(killed_dir, true, text);
+  const auto whole = run(whole_dir, false, text);
+  unsetenv("HYDROFLEX_FLUSH_INTERVAL_S");
+  io::ResultsFile a(killed_dir / "results.nc");
+  io::ResultsFile b(whole_dir / "results.nc");
+  EXPECT_EQ(a.global_attribute("status"), "complete");
+  if (killed_steps > 0) {
+    EXPECT_GT(a.global_number("resumed_at_step"), 0.0);
+  }
+  for (const char* name : {"time", "penetration", "entry_velocity", "entry_acceleration", "wetted_half_width",
+                           "vertical_force", "added_mass", "max_pressure", "sensor_pressure"}) {
+    const auto x = a.values(name);
+    const auto y = b.values(name);
+    ASSERT_EQ(x.size(), y.size()) << name;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      ASSERT_TRUE(x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i])))
+          << name << "[" << i << "] after resuming at step " << killed_steps;
+    }
+  }
+  // The summary's peaks (restored from the checkpoint) agree too.
+  const auto peaks = [](const core::RunSummary& summary) {
+    std::string found;
+    for (const auto& note : summary.notes) {
+      if (note.rfind("peak", 0) == 0 || note.rfind("slamming event", 0) == 0) found += note + "\n";
+    }
+    return found;
+  };
+  EXPECT_EQ(peaks(resumed), peaks(whole));
 }
 
 }  // namespace

@@ -142,6 +142,26 @@ void CaseDocument::throw_if_problems() const {
   if (!problems_.empty()) throw core::InputError(problems_);
 }
 
+std::string with_resolved_values(const std::string& resolved_text,
+                                 const std::vector<std::pair<std::string, std::string>>& values) {
+  YAML::Node root = YAML::Load(resolved_text);
+  for (const auto& [path, value] : values) {
+    std::vector<std::string> keys;
+    std::size_t start = 0;
+    for (std::size_t dot = path.find('.'); dot != std::string::npos; dot = path.find('.', start)) {
+      keys.push_back(path.substr(start, dot - start));
+      start = dot + 1;
+    }
+    keys.push_back(path.substr(start));
+    std::vector<YAML::Node> chain{root};  // YAML::Node assignment rebinds: walk with fresh nodes
+    for (std::size_t k = 0; k + 1 < keys.size(); ++k) chain.push_back(chain.back()[keys[k]]);
+    chain.back()[keys.back()] = YAML::Load(value);
+  }
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
 std::string CaseDocument::resolved_text() const {
   YAML::Emitter out;
   out << resolved_;
@@ -322,6 +342,17 @@ bool CaseNode::boolean(std::string_view key, bool default_value) {
   }
 }
 
+std::vector<double> CaseNode::number_list_with_default(std::string_view key,
+                                                       const std::vector<double>& default_values,
+                                                       NumberRange range) {
+  if (has(key)) return number_list(key, range, 1);
+  mark(key);
+  YAML::Node resolved_list(YAML::NodeType::Sequence);
+  for (const double value : default_values) resolved_list.push_back(format_number(value));
+  resolved_[std::string(key)] = resolved_list;
+  return default_values;
+}
+
 std::vector<double> CaseNode::number_list(std::string_view key, NumberRange range, std::size_t min_size,
                                           bool required) {
   mark(key);
@@ -488,7 +519,13 @@ std::filesystem::path CaseNode::required_file(std::string_view key) {
                              path.string()));
     return {};
   }
+  doc_->add_referenced_file(path);
   return path;
+}
+
+void CaseDocument::add_referenced_file(const std::filesystem::path& path) {
+  if (std::find(referenced_files_.begin(), referenced_files_.end(), path) == referenced_files_.end())
+    referenced_files_.push_back(path);
 }
 
 std::optional<std::filesystem::path> CaseNode::optional_file(std::string_view key) {

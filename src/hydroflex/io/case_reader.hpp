@@ -28,6 +28,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "hydroflex/core/constants.hpp"
@@ -95,6 +96,11 @@ class CaseNode {
   /// A list of numbers, each checked against the range; `min_size` items at least.
   std::vector<double> number_list(std::string_view key, NumberRange range = {}, std::size_t min_size = 0,
                                   bool required = false);
+  /// As number_list with at least one item; an absent key gives `default_values`, which are
+  /// written into the resolved tree (so `check` and case.resolved.yaml show them).
+  std::vector<double> number_list_with_default(std::string_view key,
+                                               const std::vector<double>& default_values,
+                                               NumberRange range = {});
 
   // Text.
   std::string required_text(std::string_view key);
@@ -180,6 +186,12 @@ class CaseDocument {
   void throw_if_problems() const;
   /// The resolved case (every default filled in) as YAML text.
   [[nodiscard]] std::string resolved_text() const;
+  /// Every file a key referred to (CaseNode::required_file / optional_file), in reading order:
+  /// the inputs whose digests results.nc stores.
+  [[nodiscard]] const std::vector<std::filesystem::path>& referenced_files() const {
+    return referenced_files_;
+  }
+  void add_referenced_file(const std::filesystem::path& path);
 
  private:
   CaseDocument() = default;
@@ -189,7 +201,13 @@ class CaseDocument {
   YAML::Node source_;
   YAML::Node resolved_;
   std::vector<core::InputProblem> problems_;
+  std::vector<std::filesystem::path> referenced_files_;
 };
+
+/// A resolved case text with the values at dotted key paths replaced (each value is YAML: a number,
+/// or a flow list "[1, 2]"): defaults a kind computes only when it runs.
+[[nodiscard]] std::string with_resolved_values(
+    const std::string& resolved_text, const std::vector<std::pair<std::string, std::string>>& values);
 
 /// The closest of `candidates` to `word` by edit distance, if close enough to suggest.
 std::optional<std::string> did_you_mean(std::string_view word, const std::vector<std::string>& candidates);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <netcdf.h>
 #include <openssl/evp.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <array>
@@ -47,6 +48,8 @@ void put_attribute(int ncid, int varid, const std::string& name, const ResultsWr
     status = nc_put_att_text(ncid, varid, name.c_str(), text->size(), text->c_str());
   } else if (const auto* number = std::get_if<double>(&value)) {
     status = nc_put_att_double(ncid, varid, name.c_str(), NC_DOUBLE, 1, number);
+  } else if (const auto* numbers = std::get_if<std::vector<double>>(&value)) {
+    status = nc_put_att_double(ncid, varid, name.c_str(), NC_DOUBLE, numbers->size(), numbers->data());
   } else {
     const auto integer = static_cast<long long>(std::get<std::int64_t>(value));
     status = nc_put_att_longlong(ncid, varid, name.c_str(), NC_INT64, 1, &integer);
@@ -98,7 +101,49 @@ int variable_id(int ncid, const std::string& name, const std::filesystem::path& 
   return id;
 }
 
+/// Dotted key path → scalar text (sequences and other nodes as flow YAML) of a resolved case.
+void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::string, std::string>& out) {
+  if (node.IsMap()) {
+    for (const auto& item : node) {
+      const auto key = item.first.as<std::string>();
+      flatten(item.second, prefix.empty() ? key : prefix + "." + key, out);
+    }
+    return;
+  }
+  if (node.IsScalar()) {
+    out[prefix] = node.Scalar();
+    return;
+  }
+  YAML::Emitter emitter;
+  emitter << YAML::Flow << node;
+  out[prefix] = emitter.c_str();
+}
+
 }  // namespace
+
+std::vector<std::pair<std::string, std::string>> changed_case_keys(const std::string& before,
+                                                                   const std::string& now) {
+  std::map<std::string, std::string> a, b;
+  try {
+    flatten(YAML::Load(before), "", a);
+    flatten(YAML::Load(now), "", b);
+  } catch (const YAML::Exception&) {
+    return {{"case", "the earlier case text is not YAML"}};
+  }
+  std::vector<std::pair<std::string, std::string>> changed;
+  for (const auto& [key, value] : a) {
+    const auto other = b.find(key);
+    if (other == b.end()) {
+      changed.emplace_back(key, fmt::format("was {}, now absent", value));
+    } else if (other->second != value) {
+      changed.emplace_back(key, fmt::format("was {}, now {}", value, other->second));
+    }
+  }
+  for (const auto& [key, value] : b) {
+    if (a.find(key) == a.end()) changed.emplace_back(key, fmt::format("was absent, now {}", value));
+  }
+  return changed;
+}
 
 std::string sha256_of_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -137,6 +182,11 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& directory, RunMetadata
   // HDF5 locks files it opens; a viewer holding results.nc open must not stop the run when that
   // file becomes the shadow (the user's own setting of the variable wins).
   setenv("HDF5_USE_FILE_LOCKING", "FALSE", 0);  // NOLINT(concurrency-mt-unsafe): before any file is opened
+  if (const char* interval = std::getenv("HYDROFLEX_FLUSH_INTERVAL_S")) {  // NOLINT(concurrency-mt-unsafe)
+    char* end = nullptr;
+    const double value = std::strtod(interval, &end);
+    if (end != interval && std::isfinite(value) && value >= 0.0) options_.flush_interval_s = value;
+  }
   records_.push_back(RecordDimension{{"time", {"time"}, "s", "time"}});
   // sha256sum format ("<hex>  <path>" per line), so that `sha256sum -c` checks the inputs.
   std::vector<std::filesystem::path> inputs;
@@ -156,7 +206,12 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& directory, RunMetadata
 }
 
 ResultsWriter::~ResultsWriter() {
-  if (finished_) return;
+  // Finished, or a resume that never began (refused, or an error before it): the file in the
+  // directory stays as it is.
+  if (finished_ || (options_.resume && !materialised_)) {
+    remove_shadow();
+    return;
+  }
   try {
     write("incomplete", {});
   } catch (...) {  // a destructor must not throw; the last flushed file stays
@@ -229,7 +284,6 @@ void ResultsWriter::add_labels(const std::string& dimension, const std::vector<s
 }
 
 void ResultsWriter::add_variable(const VariableSpec& spec, std::vector<double> values) {
-  HYDROFLEX_VERIFY(!materialised_, "static variable " << spec.name << " defined after the first record");
   std::size_t expected = 1;
   for (const auto& d : spec.dimensions) {
     for (const auto& r : records_) {
@@ -254,6 +308,11 @@ ResultsWriter::VariableId ResultsWriter::add_time_series(const VariableSpec& spe
   series.current.assign(series.values_per_step, std::numeric_limits<double>::quiet_NaN());
   series_.push_back(std::move(series));
   return series_.size() - 1;
+}
+
+void ResultsWriter::set_case_text(std::string case_text) {
+  HYDROFLEX_VERIFY(!materialised_, "set_case_text after the first record");
+  metadata_.case_text = std::move(case_text);
 }
 
 void ResultsWriter::add_attribute(const std::string& name, const std::string& value) {
@@ -420,13 +479,32 @@ std::size_t ResultsWriter::resume_from_existing() {
     return 0;
   };
   if (!std::filesystem::exists(nc_path_)) return start_over("no earlier results");
+  std::string earlier_case;
+  try {
+    const ResultsFile earlier(nc_path_);
+    earlier_case = earlier.global_attribute("case_text");
+  } catch (const core::Error& e) {
+    return start_over(e.what());
+  }
+  if (earlier_case != metadata_.case_text) {
+    std::vector<core::InputProblem> problems;
+    for (const auto& [key, change] : changed_case_keys(earlier_case, metadata_.case_text)) {
+      problems.push_back({metadata_.case_file, 0, 0, key,
+                          fmt::format("changed since the interrupted run in {} ({}): --resume needs the "
+                                      "same case (run without --resume to start over)",
+                                      nc_path_.string(), change)});
+    }
+    if (problems.empty()) {
+      problems.push_back({metadata_.case_file, 0, 0, "",
+                          "the resolved case differs from the interrupted run's (run without --resume)"});
+    }
+    finished_ = true;  // the interrupted run's results.nc stays untouched
+    throw core::InputError(std::move(problems));
+  }
   std::vector<std::vector<double>> coordinates(records_.size());
   std::vector<std::vector<double>> data(series_.size());
   try {
     ResultsFile earlier(nc_path_);
-    if (earlier.global_attribute("case_text") != metadata_.case_text) {
-      return start_over("it was written for a different case (the resolved case text differs)");
-    }
     const std::string status = earlier.global_attribute("status");
     if (status != "incomplete") return start_over("its status is '" + status + "', not 'incomplete'");
     for (std::size_t r = 0; r < records_.size(); ++r) {
@@ -445,6 +523,20 @@ std::size_t ResultsWriter::resume_from_existing() {
         return start_over("variable " + spec.name + " has another shape");
       }
       data[i] = earlier.values(spec.name);
+    }
+    if (earlier.has_global_attribute("checkpoint")) {
+      resumed_checkpoint_ = earlier.global_numbers("checkpoint");
+      const auto step = static_cast<std::int64_t>(earlier.global_number("checkpoint_step"));
+      const auto loaded = static_cast<std::int64_t>(coordinates.front().size());
+      if (step < 0 || step >= loaded) return start_over("its checkpoint is not one of its steps");
+      // Steps recorded after the checkpoint are recomputed.
+      const auto keep = static_cast<std::size_t>(step + 1);
+      coordinates.front().resize(keep);
+      for (std::size_t i = 0; i < series_.size(); ++i) {
+        if (series_[i].record == 0) data[i].resize(keep * series_[i].values_per_step);
+      }
+      checkpoint_ = resumed_checkpoint_;
+      checkpoint_step_ = step;
     }
   } catch (const core::Error& e) {
     return start_over(e.what());
@@ -465,6 +557,12 @@ std::size_t ResultsWriter::resume_from_existing() {
   spdlog::info("resuming from {} after step {} (t = {} s)", nc_path_.string(), steps(),
                steps() == 0 ? 0.0 : records_.front().buffered.back());
   return steps();
+}
+
+void ResultsWriter::set_checkpoint(std::vector<double> state) {
+  HYDROFLEX_VERIFY(in_record_ && open_record_ == 0, "set_checkpoint outside a time step");
+  checkpoint_ = std::move(state);
+  checkpoint_step_ = static_cast<std::int64_t>(records_.front().total);
 }
 
 void ResultsWriter::flush() { write("incomplete", {}); }
@@ -546,6 +644,29 @@ void ResultsWriter::write_placeholder() {
   if (ec) throw_filesystem_error(ec.value(), "rename the new results file onto results.nc", nc_path_);
 }
 
+int ResultsWriter::define_variable(int ncid, const std::map<std::string, int>& dim_ids,
+                                   const VariableSpec& spec, bool record,
+                                   const std::filesystem::path& path) const {
+  std::vector<int> dims;
+  for (const auto& d : spec.dimensions) dims.push_back(dim_ids.at(d));
+  int id = -1;
+  check_nc(nc_def_var(ncid, spec.name.c_str(), NC_DOUBLE, static_cast<int>(dims.size()), dims.data(), &id),
+           "defining variable " + spec.name, path);
+  if (record) {
+    std::size_t per_record = 1;
+    for (std::size_t d = 1; d < spec.dimensions.size(); ++d) per_record *= dimension_size(spec.dimensions[d]);
+    std::vector<std::size_t> chunks{records_per_chunk(per_record)};
+    for (std::size_t d = 1; d < spec.dimensions.size(); ++d)
+      chunks.push_back(std::max<std::size_t>(dimension_size(spec.dimensions[d]), 1));
+    check_nc(nc_def_var_chunking(ncid, id, NC_CHUNKED, chunks.data()), "chunking " + spec.name, path);
+  }
+  put_attribute(ncid, id, "units", spec.units, path);
+  put_attribute(ncid, id, "long_name", spec.long_name, path);
+  const double fill = std::numeric_limits<double>::quiet_NaN();
+  check_nc(nc_put_att_double(ncid, id, "_FillValue", NC_DOUBLE, 1, &fill), "fill value", path);
+  return id;
+}
+
 void ResultsWriter::create_file(const std::filesystem::path& path, const std::string& status) {
   int ncid = -1;
   errno = 0;
@@ -564,25 +685,7 @@ void ResultsWriter::create_file(const std::filesystem::path& path, const std::st
     dim_ids[name] = id;
   }
   const auto define = [&](const VariableSpec& spec, bool record) {
-    std::vector<int> dims;
-    for (const auto& d : spec.dimensions) dims.push_back(dim_ids.at(d));
-    int id = -1;
-    check_nc(nc_def_var(ncid, spec.name.c_str(), NC_DOUBLE, static_cast<int>(dims.size()), dims.data(), &id),
-             "defining variable " + spec.name, path);
-    if (record) {
-      std::size_t per_record = 1;
-      for (std::size_t d = 1; d < spec.dimensions.size(); ++d)
-        per_record *= dimension_size(spec.dimensions[d]);
-      std::vector<std::size_t> chunks{records_per_chunk(per_record)};
-      for (std::size_t d = 1; d < spec.dimensions.size(); ++d)
-        chunks.push_back(std::max<std::size_t>(dimension_size(spec.dimensions[d]), 1));
-      check_nc(nc_def_var_chunking(ncid, id, NC_CHUNKED, chunks.data()), "chunking " + spec.name, path);
-    }
-    put_attribute(ncid, id, "units", spec.units, path);
-    put_attribute(ncid, id, "long_name", spec.long_name, path);
-    const double fill = std::numeric_limits<double>::quiet_NaN();
-    check_nc(nc_put_att_double(ncid, id, "_FillValue", NC_DOUBLE, 1, &fill), "fill value", path);
-    return id;
+    return define_variable(ncid, dim_ids, spec, record, path);
   };
   for (const auto& r : records_) {
     const int id = define(r.coordinate, true);
@@ -624,6 +727,7 @@ void ResultsWriter::materialise() {
   if (ec) throw_filesystem_error(ec.value(), "rename the new results file onto results.nc", nc_path_);
   create_file(shadow_path_, "incomplete");
   for (auto& r : records_) r.in_visible = r.in_shadow = 0;
+  for (auto& v : statics_) v.in_visible = v.in_shadow = true;
   materialised_ = true;
 }
 
@@ -632,6 +736,33 @@ void ResultsWriter::append_to_shadow(const std::string& status, const Attributes
   errno = 0;
   check_nc(nc_open(shadow_path_.c_str(), NC_WRITE, &ncid), "opening", shadow_path_);
   NcFile file(ncid, shadow_path_);
+  // Static variables added after the files were created.
+  bool defined_late = false;
+  for (auto& v : statics_) {
+    if (v.in_shadow) continue;
+    if (!defined_late) {
+      check_nc(nc_redef(ncid), "entering define mode", shadow_path_);
+      defined_late = true;
+    }
+    std::map<std::string, int> dim_ids;
+    for (const auto& d : v.spec.dimensions) {
+      int id = -1;
+      check_nc(nc_inq_dimid(ncid, d.c_str(), &id), "finding dimension " + d, shadow_path_);
+      dim_ids[d] = id;
+    }
+    define_variable(ncid, dim_ids, v.spec, false, shadow_path_);
+  }
+  if (defined_late) {
+    check_nc(nc_enddef(ncid), "ending definitions", shadow_path_);
+    for (auto& v : statics_) {
+      if (v.in_shadow) continue;
+      if (!v.values.empty()) {
+        check_nc(nc_put_var_double(ncid, variable_id(ncid, v.spec.name, shadow_path_), v.values.data()),
+                 "writing " + v.spec.name, shadow_path_);
+      }
+      v.in_shadow = true;
+    }
+  }
   for (std::size_t r = 0; r < records_.size(); ++r) {
     auto& record = records_[r];
     if (record.total == record.in_shadow) continue;
@@ -657,6 +788,11 @@ void ResultsWriter::append_to_shadow(const std::string& status, const Attributes
   }
   Attributes attributes = run_attributes(status);
   attributes["steps_written"] = static_cast<std::int64_t>(steps());
+  // The checkpoint of the last closed time step only (a step still open is not in the file).
+  if (!checkpoint_.empty() && checkpoint_step_ < static_cast<std::int64_t>(steps())) {
+    attributes["checkpoint"] = checkpoint_;
+    attributes["checkpoint_step"] = checkpoint_step_;
+  }
   for (const auto& [name, value] : extra) attributes[name] = value;
   for (const auto& [name, value] : attributes) put_attribute(ncid, NC_GLOBAL, name, value, shadow_path_);
   file.close();
@@ -676,6 +812,7 @@ void ResultsWriter::swap_shadow_in() {
   if (ec)
     throw_filesystem_error(ec.value(), "rename the earlier results.nc to the shadow file", shadow_path_);
   for (auto& r : records_) std::swap(r.in_visible, r.in_shadow);
+  for (auto& v : statics_) std::swap(v.in_visible, v.in_shadow);
 }
 
 void ResultsWriter::write(const std::string& status, const Attributes& extra) {
@@ -768,6 +905,23 @@ std::string ResultsFile::global_attribute(const std::string& attribute) const {
 bool ResultsFile::has_global_attribute(const std::string& name) const {
   int id = -1;
   return nc_inq_attid(ncid_, NC_GLOBAL, name.c_str(), &id) == NC_NOERR;
+}
+
+std::vector<double> ResultsFile::global_numbers(const std::string& attribute) const {
+  std::size_t len = 0;
+  check_nc(nc_inq_attlen(ncid_, NC_GLOBAL, attribute.c_str(), &len), "finding attribute " + attribute, path_);
+  nc_type type = NC_NAT;
+  check_nc(nc_inq_atttype(ncid_, NC_GLOBAL, attribute.c_str(), &type), "type of attribute " + attribute,
+           path_);
+  if (type == NC_CHAR || type == NC_STRING) {
+    throw core::InputError(path_, 0, attribute, "expected numbers in the global attribute, found text");
+  }
+  std::vector<double> values(len);
+  if (len > 0) {
+    check_nc(nc_get_att_double(ncid_, NC_GLOBAL, attribute.c_str(), values.data()),
+             "reading attribute " + attribute, path_);
+  }
+  return values;
 }
 
 double ResultsFile::global_number(const std::string& attribute) const {

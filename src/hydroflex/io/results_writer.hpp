@@ -43,6 +43,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -74,14 +75,16 @@ struct RunMetadata {
 class ResultsWriter {
  public:
   struct Options {
-    double flush_interval_s = 2.0;  ///< wall time between two flushes of results.nc
-    bool write_csv = true;          ///< CSV copies of the record series beside results.nc
+    /// Wall time between two flushes of results.nc; the environment variable
+    /// HYDROFLEX_FLUSH_INTERVAL_S, when set, replaces it (kill tests of whole runs).
+    double flush_interval_s = 2.0;
+    bool write_csv = true;  ///< CSV copies of the record series beside results.nc
     /// Keep an earlier results.nc in `directory` until resume_from_existing() has looked at it
     /// (`hydroflex run --resume`). Without it the constructor moves any earlier file aside at once.
     bool resume = false;
   };
   using VariableId = std::size_t;
-  using AttributeValue = std::variant<std::string, double, std::int64_t>;
+  using AttributeValue = std::variant<std::string, double, std::int64_t, std::vector<double>>;
 
   /// Locks the directory (creating it if needed) and writes an empty results.nc with status
   /// "incomplete".
@@ -103,10 +106,14 @@ class ResultsWriter {
   /// String labels of a dimension, stored as a coordinate variable of the same name.
   void add_labels(const std::string& dimension, const std::vector<std::string>& labels);
   /// A variable without a record dimension (coordinates, tables, mode shapes): values in row-major
-  /// order. Only before the first record or flush.
+  /// order. May come after the first record (a result known only at the end): it is then added
+  /// to the files at the next flush.
   void add_variable(const VariableSpec& spec, std::vector<double> values);
   /// A record series; spec.dimensions must start with "time" or a record dimension.
   VariableId add_time_series(const VariableSpec& spec);
+  /// Replace the resolved case text (defaults known only once the run has built its model, e.g. a
+  /// hull's time step); before the first record or flush.
+  void set_case_text(std::string case_text);
   /// An extra global attribute: text, or a number (stored as NC_DOUBLE / NC_INT64).
   void add_attribute(const std::string& name, const std::string& value);
   void add_number_attribute(const std::string& name, double value);
@@ -122,13 +129,21 @@ class ResultsWriter {
   void end_step() { end_record(); }
   void end_record();
 
+  /// The run's state after the time step being recorded (call between begin_step and end_step):
+  /// written with the records at every flush (attributes `checkpoint`, NC_DOUBLE array, and
+  /// `checkpoint_step`), so results.nc always holds a state that matches its last steps.
+  void set_checkpoint(std::vector<double> state);
+
   /// Resume an interrupted run: after every dimension and series is defined and before the first
-  /// step, load the records of an earlier results.nc of the **same resolved case** (attribute
-  /// `case_text`) with the same variables and status "incomplete". Returns the number of time
-  /// steps loaded (0, with a warning saying why, when there is nothing to resume); the caller
-  /// restarts its time loop after the last loaded step, reading its state back with
-  /// recorded_value() (before its first new step).
+  /// step, load the records of an earlier results.nc with the same variables and status
+  /// "incomplete". An earlier file of another resolved case (attribute `case_text`) is refused:
+  /// core::InputError naming every key that differs. Returns the number of time steps loaded (0,
+  /// with a warning saying why, when there is nothing to resume); with a checkpoint in the file,
+  /// the steps after it are dropped and resumed_checkpoint() holds it. The caller restarts its
+  /// time loop after the last loaded step.
   std::size_t resume_from_existing();
+  /// The checkpoint stored with the last loaded step (empty when the earlier file had none).
+  [[nodiscard]] const std::vector<double>& resumed_checkpoint() const { return resumed_checkpoint_; }
   /// A value recorded at record `step` (0-based) of series `id` (`index` within the record's
   /// values); only records still in memory (those of the last two flushes, and every resumed one
   /// until the first new record).
@@ -172,6 +187,8 @@ class ResultsWriter {
   struct StaticVariable {
     VariableSpec spec;
     std::vector<double> values;
+    bool in_visible = false;  // defined and written in results.nc
+    bool in_shadow = false;   // … in the shadow file
   };
   using Attributes = std::map<std::string, AttributeValue>;
 
@@ -179,6 +196,9 @@ class ResultsWriter {
   [[nodiscard]] std::size_t record_index(const std::string& name) const;
   void write_placeholder();
   void create_file(const std::filesystem::path& file, const std::string& status);
+  /// nc_def_var with units, long_name, NaN fill and (for record variables) chunking.
+  int define_variable(int ncid, const std::map<std::string, int>& dim_ids, const VariableSpec& spec,
+                      bool record, const std::filesystem::path& path) const;
   void append_to_shadow(const std::string& status, const Attributes& extra);
   void swap_shadow_in();
   void write(const std::string& status, const Attributes& extra);
@@ -206,6 +226,9 @@ class ResultsWriter {
   std::vector<StaticVariable> statics_;
   std::vector<Series> series_;
   Attributes attributes_;
+  std::vector<double> checkpoint_;
+  std::int64_t checkpoint_step_ = -1;
+  std::vector<double> resumed_checkpoint_;
   std::size_t open_record_ = 0;
   bool in_record_ = false;
   bool materialised_ = false;
@@ -234,6 +257,8 @@ class ResultsFile {
   [[nodiscard]] std::string global_attribute(const std::string& attribute) const;
   /// A numeric global attribute (any numeric NetCDF type), as double.
   [[nodiscard]] double global_number(const std::string& attribute) const;
+  /// A numeric global attribute of any length, as doubles.
+  [[nodiscard]] std::vector<double> global_numbers(const std::string& attribute) const;
   [[nodiscard]] std::vector<std::string> labels(const std::string& name) const;
   [[nodiscard]] std::size_t dimension(const std::string& name) const;
 
@@ -241,6 +266,11 @@ class ResultsFile {
   int ncid_ = -1;
   std::string path_;
 };
+
+/// The keys (dotted paths) whose values differ between two resolved case texts, each with a
+/// message "was …, now …" (empty when the cases agree).
+[[nodiscard]] std::vector<std::pair<std::string, std::string>> changed_case_keys(const std::string& before,
+                                                                                 const std::string& now);
 
 /// SHA-256 of a file's bytes as 64 lower-case hex digits (OpenSSL); InputError if unreadable.
 [[nodiscard]] std::string sha256_of_file(const std::filesystem::path& path);

@@ -219,11 +219,22 @@ TEST(ResultsWriter, DoesNotResumeAnotherCase) {
     first.set(a, 1.0);
     first.end_step();
   }
-  ResultsWriter second(dir, {.case_kind = "test", .case_text = "case: test\nx: 2\n"}, {.resume = true});
-  second.add_time_series({"a", {"time"}, "1", "a"});
-  EXPECT_EQ(second.resume_from_existing(), 0U);
+  {
+    ResultsWriter second(dir,
+                         {.case_kind = "test", .case_file = "case.yaml", .case_text = "case: test\nx: 2\n"},
+                         {.resume = true});
+    second.add_time_series({"a", {"time"}, "1", "a"});
+    try {
+      (void)second.resume_from_existing();
+      ADD_FAILURE() << "another case was resumed";
+    } catch (const core::InputError& e) {
+      ASSERT_EQ(e.problems().size(), 1U);
+      EXPECT_EQ(e.problems().front().key_path, "x");
+      EXPECT_NE(e.problems().front().message.find("was 1, now 2"), std::string::npos) << e.what();
+    }
+  }
   ResultsFile file(dir / "results.nc");
-  EXPECT_EQ(file.dimension("time"), 0U);  // the other case's steps are gone
+  EXPECT_EQ(file.dimension("time"), 1U);  // the interrupted run's results are left as they were
   std::filesystem::remove_all(dir);
 }
 
@@ -377,6 +388,7 @@ TEST(ResultsWriter, RecordDimensionsBesidesTimeAreAppendedWithTheirCsv) {
     writer.begin_step(0.0);
     writer.set(h, 0.25);
     writer.end_step();
+    writer.add_variable({"added_mass_inf", {"dof"}, "kg", "known at the end"}, {7.0, 8.0});
     core::RunSummary summary;
     summary.steps = 3;
     writer.finish(summary);
@@ -387,6 +399,7 @@ TEST(ResultsWriter, RecordDimensionsBesidesTimeAreAppendedWithTheirCsv) {
   EXPECT_EQ(file.shape("force"), (std::vector<std::size_t>{3, 2}));
   EXPECT_EQ(file.values("force")[5], 4.0);
   EXPECT_EQ(file.dimension("time"), 1U);
+  EXPECT_EQ(file.values("added_mass_inf"), (std::vector<double>{7.0, 8.0}));
   std::ifstream csv(dir / "force.csv");
   std::string header, row;
   std::getline(csv, header);
@@ -527,6 +540,7 @@ TEST(ResultsWriter, FileSizeLimitIsNamedAsAnInputError) {
         writer.begin_step(i);
         writer.set(f, values);
         writer.end_step();
+        if (i % 10 == 9) writer.flush();
       }
     } catch (const core::InputError& e) {
       return std::string(e.what()).find("file size limit exceeded") != std::string::npos ? 2 : 3;
@@ -547,6 +561,44 @@ TEST(OutputDirectory, UserCausedErrnoValuesAreInputErrors) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("disk full (no space left on device)"), std::string::npos);
   }
+}
+
+// The checkpoint is stored with the records of each flush; a resume keeps the steps up to it.
+TEST(ResultsWriter, CheckpointTravelsWithTheRecordsAndLimitsTheResume) {
+  const auto dir = fresh_dir("checkpoint");
+  const RunMetadata metadata{.case_kind = "test", .case_text = "case: test\n"};
+  {
+    ResultsWriter first(dir, metadata, {.flush_interval_s = 1e9});
+    const auto a = first.add_time_series({"a", {"time"}, "1", "a"});
+    for (int i = 0; i < 6; ++i) {
+      first.begin_step(i);
+      first.set(a, 10.0 * i);
+      if (i <= 3) first.set_checkpoint({1.0 * i, -1.0 * i});  // none after step 3
+      first.end_step();
+    }
+  }  // interrupted after 6 steps, checkpoint of step 3
+  {
+    ResultsFile file(dir / "results.nc");
+    EXPECT_EQ(file.global_numbers("checkpoint"), (std::vector<double>{3.0, -3.0}));
+    EXPECT_EQ(file.global_number("checkpoint_step"), 3.0);
+  }
+  ResultsWriter second(dir, metadata, {.resume = true});
+  const auto a = second.add_time_series({"a", {"time"}, "1", "a"});
+  ASSERT_EQ(second.resume_from_existing(), 4U);
+  EXPECT_EQ(second.resumed_checkpoint(), (std::vector<double>{3.0, -3.0}));
+  EXPECT_DOUBLE_EQ(second.recorded_value(a, 3), 30.0);
+  second.finish({});
+  EXPECT_EQ(ResultsFile(dir / "results.nc").dimension("time"), 4U);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ResultsWriter, ChangedCaseKeysAreListed) {
+  const auto changed =
+      changed_case_keys("a: 1\nb: {c: 2, d: [1, 2]}\n", "a: 1\nb: {c: 3, d: [1, 2]}\ne: x\n");
+  ASSERT_EQ(changed.size(), 2U);
+  EXPECT_EQ(changed[0].first, "b.c");
+  EXPECT_EQ(changed[0].second, "was 2, now 3");
+  EXPECT_EQ(changed[1].first, "e");
 }
 
 TEST(ResultsFile, MissingFileIsAnInputError) {

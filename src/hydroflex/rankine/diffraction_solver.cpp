@@ -412,13 +412,17 @@ DiffractionResult compute_diffraction(const std::vector<Panel>& body_quarter,
   result.froude_krylov_force = result.exciting_force;
   result.force_series.assign(static_cast<std::size_t>(nd), VectorX());
   result.stable_time_step = 1e300;
+  long long steps_per_group = 0;
   for (Eigen::Index w = 0; w < nw; ++w) {
     const double omega = result.frequencies[w];
     const auto s = wave_run_steps(options, omega);
+    steps_per_group += s.steps;
     warn_if_beyond_echo(options, omega, static_cast<double>(s.steps) * options.time_step, "diffraction");
   }
 
-  for (const auto& group : group_dofs_by_parity(options.dofs)) {
+  const auto groups = group_dofs_by_parity(options.dofs);
+  const long long total_steps = steps_per_group * static_cast<long long>(groups.size());
+  for (const auto& group : groups) {
     std::vector<RigidDof> dofs;
     for (const auto d : group.members) dofs.push_back(options.dofs[static_cast<std::size_t>(d)]);
     ParityGroupFlow flow(body_quarter, free_surface_quarter, group.parity, dofs, options, false);
@@ -435,7 +439,10 @@ DiffractionResult compute_diffraction(const std::vector<Panel>& body_quarter,
       for (long long n = 0; n <= s.steps; ++n) {
         total.col(n) = flow.force();
         fk.col(n) = flow.froude_krylov_force();
-        if (n < s.steps) flow.step(VectorX());
+        if (n < s.steps) {
+          flow.step(VectorX());
+          if (options.on_step) options.on_step(result.steps + n + 1, total_steps);
+        }
       }
       result.steps += s.steps;
       for (Eigen::Index d = 0; d < ng; ++d) {
@@ -448,6 +455,7 @@ DiffractionResult compute_diffraction(const std::vector<Panel>& body_quarter,
             harmonic_amplitude(fk_series, options.time_step, omega, s.fit_first, s.steps) / options.amplitude;
         if (w == nw - 1) result.force_series[j] = series;
       }
+      if (options.on_frequency_done && &group == &groups.back()) options.on_frequency_done(w, result);
     }
     result.marching_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - march_start).count();

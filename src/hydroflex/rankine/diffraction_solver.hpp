@@ -24,6 +24,7 @@
 #pragma once
 
 #include <complex>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -54,6 +55,9 @@ struct WaveRunOptions {
   bool allow_unstable_time_step = false;
   /// Step for ∂N/∂z on z = 0 of the local problem (as in RadiationOptions), m.
   double vertical_step = 1e-4;
+  /// Progress (optional): called after every time step with the steps done and the total of the
+  /// whole run (every parity group, every frequency).
+  std::function<void(long long done, long long total)> on_step;
 
   void validate() const;
 };
@@ -132,8 +136,14 @@ struct DofGroup {
 };
 [[nodiscard]] std::vector<DofGroup> group_dofs_by_parity(const std::vector<RigidDof>& dofs);
 
+struct DiffractionResult;
+
 struct DiffractionOptions : WaveRunOptions {
   std::vector<RigidDof> dofs{RigidDof::surge, RigidDof::heave};
+  /// Incremental results (optional): called once per frequency, in order, as soon as frequency
+  /// index `frequency` is done for every dof (during the last parity group's runs), with the result
+  /// so far (exciting_force[frequency] and froude_krylov_force[frequency] are final).
+  std::function<void(Eigen::Index frequency, const DiffractionResult& so_far)> on_frequency_done;
 };
 
 struct DiffractionResult {

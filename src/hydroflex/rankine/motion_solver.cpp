@@ -71,9 +71,11 @@ DecayAnalysis analyse_decay(const VectorX& record, double time_step, int cycles)
 namespace {
 
 /// Runs one parity group over `steps` steps from q(0) = q0, q̇(0) = 0 with the wave of frequency
-/// index `frequency` (negative: none); fills motion and velocity (group dofs × steps + 1).
+/// index `frequency` (negative: none); fills motion and velocity (group dofs × steps + 1) and calls
+/// `after_step` (when set) with the steps done in this run.
 void run_group(ParityGroupFlow& flow, const MatrixX& lhs, const MatrixX& stiffness, Eigen::Index frequency,
-               const VectorX& q0, long long steps, double dt, MatrixX& motion, MatrixX& velocity) {
+               const VectorX& q0, long long steps, double dt, MatrixX& motion, MatrixX& velocity,
+               const std::function<void(long long)>& after_step) {
   const Eigen::PartialPivLU<MatrixX> inertia(lhs);
   flow.start(frequency);
   VectorX q = q0;
@@ -93,6 +95,7 @@ void run_group(ParityGroupFlow& flow, const MatrixX& lhs, const MatrixX& stiffne
     if (!q.allFinite())
       throw core::NumericalError(
           fmt::format("motions: body motion is not finite at t = {:.4g} s", flow.time()));
+    if (after_step) after_step(n + 1);
   }
 }
 
@@ -166,6 +169,14 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
   WaveRunOptions wave_options = options;
   if (options.decay) wave_options.frequencies.clear();
   const auto groups = group_dofs_by_parity(options.dofs);
+  // Progress: a decay marches the decaying dof's group only, wave runs every group at every ω.
+  long long total_steps = options.decay ? stored_steps : 0;
+  for (Eigen::Index w = 0; w < nw; ++w)
+    total_steps +=
+        wave_run_steps(options, result.frequencies[w]).steps * static_cast<long long>(groups.size());
+  std::function<void(long long)> after_step;
+  if (options.on_step)
+    after_step = [&](long long done) { options.on_step(result.steps + done, total_steps); };
   for (const auto& group : groups) {
     std::vector<RigidDof> dofs;
     std::vector<Eigen::Index> index;  // into 0..5
@@ -214,7 +225,7 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
       }
     };
     if (options.decay) {
-      run_group(flow, lhs, stiffness, -1, q0, stored_steps, options.time_step, motion, velocity);
+      run_group(flow, lhs, stiffness, -1, q0, stored_steps, options.time_step, motion, velocity, after_step);
       result.steps += stored_steps;
       store();
     } else {
@@ -223,7 +234,7 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
         const auto s = wave_run_steps(options, omega);
         if (&group == &groups.front())
           warn_if_beyond_echo(options, omega, static_cast<double>(s.steps) * options.time_step, "motions");
-        run_group(flow, lhs, stiffness, w, q0, s.steps, options.time_step, motion, velocity);
+        run_group(flow, lhs, stiffness, w, q0, s.steps, options.time_step, motion, velocity, after_step);
         result.steps += s.steps;
         for (Eigen::Index k = 0; k < ng; ++k) {
           const auto j = static_cast<std::size_t>(group.members[static_cast<std::size_t>(k)]);
@@ -232,6 +243,7 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
               harmonic_amplitude(series, options.time_step, omega, s.fit_first, s.steps) / options.amplitude;
         }
         if (w == nw - 1) store();
+        if (options.on_frequency_done && &group == &groups.back()) options.on_frequency_done(w, result);
       }
     }
     result.marching_seconds +=

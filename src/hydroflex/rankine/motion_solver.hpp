@@ -21,6 +21,7 @@
 /// held fixed.
 #pragma once
 
+#include <functional>
 #include <optional>
 
 #include "hydroflex/rankine/diffraction_solver.hpp"
@@ -50,11 +51,17 @@ struct DecaySpec {
   double duration = 40.0;  ///< s
 };
 
+struct MotionResult;
+
 struct MotionOptions : WaveRunOptions {
   std::vector<RigidDof> dofs{RigidDof::surge, RigidDof::heave};
   RigidBodyModel body;
   /// Free decay instead of the regular-wave runs at `frequencies`.
   std::optional<DecaySpec> decay;
+  /// Incremental results (optional, wave runs only): called once per frequency, in order, as soon
+  /// as frequency index `frequency` is done for every dof (during the last active parity group's
+  /// runs), with the result so far (rao[frequency] is final).
+  std::function<void(Eigen::Index frequency, const MotionResult& so_far)> on_frequency_done;
 };
 
 struct MotionResult {

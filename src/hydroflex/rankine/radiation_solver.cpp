@@ -181,7 +181,10 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
           options.on_free_surface_state(options.dofs[static_cast<std::size_t>(members[a])], result.times[n],
                                         memory.free_surface_basis().values_at_centroids(zeta));
         }
-        if (n < num_steps) marcher.commit(marcher.compute());
+        if (n < num_steps) {
+          marcher.commit(marcher.compute());
+          if (options.on_step) options.on_step(result.steps + n + 1, ndof * num_steps);
+        }
       }
       result.steps += num_steps;
     }

@@ -58,6 +58,9 @@ struct RadiationOptions {
   /// coefficients), every `snapshot_every_steps` steps from t = 0 (0 or no callback: never).
   std::function<void(RigidDof dof, double time, const VectorX& elevation)> on_free_surface_state;
   int snapshot_every_steps = 0;
+  /// Progress (optional): called after every time step of every impulse with the steps done and
+  /// the total (dofs × steps).
+  std::function<void(long long done, long long total)> on_step;
 
   void validate() const;
 };

@@ -81,6 +81,25 @@ class SlammingSection {
   /// ≥ 0), end it on exit (ḣ ≤ 0) or separation.
   void commit(const SectionState& state);
 
+  /// What commit() carries from one step to the next: with the motion state, a complete
+  /// checkpoint of the section (the rest is built from the case).
+  struct EventState {
+    bool active = false;
+    bool separated = false;
+    double start_penetration = 0.0;     ///< A of the active event, m
+    double previous_penetration = 0.0;  ///< h of the last committed step, m
+  };
+  [[nodiscard]] EventState event_state() const {
+    return {active_, separated_, start_penetration_, previous_penetration_};
+  }
+  /// Continue from a checkpoint taken by event_state().
+  void restore(const EventState& state) {
+    active_ = state.active;
+    separated_ = state.separated;
+    start_penetration_ = state.start_penetration;
+    previous_penetration_ = state.previous_penetration;
+  }
+
   [[nodiscard]] bool event_active() const { return active_; }
   [[nodiscard]] double event_start_penetration() const { return start_penetration_; }
   [[nodiscard]] const ContactPointTable& table() const { return *table_; }

@@ -109,7 +109,8 @@ void check_finite(const SectionState& s, double t) {
 }  // namespace
 
 std::size_t run_water_entry(SlammingSection& section, const WaterEntryMotion& motion,
-                            const std::function<void(const WaterEntrySample&)>& record) {
+                            const std::function<void(const WaterEntrySample&)>& record,
+                            const std::optional<WaterEntryCheckpoint>& resume_from) {
   HYDROFLEX_VERIFY(motion.time_step > 0.0 && motion.duration >= 0.0, "bad time step or duration");
   const auto num_steps = static_cast<std::size_t>(std::ceil(motion.duration / motion.time_step - 1e-9));
   SectionLoads loads;
@@ -149,15 +150,24 @@ std::size_t run_water_entry(SlammingSection& section, const WaterEntryMotion& mo
     }
     return a;
   };
-  SectionState state = kinematic_state(0.0);
-  if (motion.type == MotionType::free_fall) {
-    HYDROFLEX_VERIFY(mass > 0.0, "free fall needs a positive mass per length");
-    state.acceleration = free_fall_acceleration(state.penetration, state.velocity, motion.gravity);
+  SectionState state;
+  std::size_t first_step = 1;
+  if (resume_from) {
+    HYDROFLEX_VERIFY(resume_from->step <= num_steps, "checkpoint after the last step");
+    state = resume_from->state;
+    section.restore(resume_from->event);
+    first_step = resume_from->step + 1;
+  } else {
+    state = kinematic_state(0.0);
+    if (motion.type == MotionType::free_fall) {
+      HYDROFLEX_VERIFY(mass > 0.0, "free fall needs a positive mass per length");
+      state.acceleration = free_fall_acceleration(state.penetration, state.velocity, motion.gravity);
+    }
+    section.compute(state, loads);
+    section.commit(state);
+    record({0, 0.0, state, &loads});
   }
-  section.compute(state, loads);
-  section.commit(state);
-  record({0.0, state, &loads});
-  for (std::size_t step = 1; step <= num_steps; ++step) {
+  for (std::size_t step = first_step; step <= num_steps; ++step) {
     const double t = std::min(static_cast<double>(step) * motion.time_step, motion.duration);
     if (motion.type == MotionType::free_fall) {
       const double dt = t - static_cast<double>(step - 1) * motion.time_step;
@@ -177,7 +187,7 @@ std::size_t run_water_entry(SlammingSection& section, const WaterEntryMotion& mo
     check_finite(state, t);
     section.compute(state, loads);
     section.commit(state);
-    record({t, state, &loads});
+    record({step, t, state, &loads});
   }
   return num_steps;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "hydroflex/slamming/slamming_section.hpp"
@@ -46,14 +47,27 @@ struct WaterEntryMotion {
 };
 
 struct WaterEntrySample {
+  std::size_t step = 0;
   double time = 0.0;
   SectionState state;
   const SectionLoads* loads = nullptr;
 };
 
-/// Runs a motion through a section: calls `record` at t = 0 and after every committed step.
-/// Returns the number of steps. Throws core::NumericalError on a non-finite state.
+/// Where a resumed run continues: after step `step` (0 = the initial state), whose committed state
+/// was `state`, with the section's event state after that step's commit.
+struct WaterEntryCheckpoint {
+  std::size_t step = 0;
+  SectionState state;
+  SlammingSection::EventState event;
+};
+
+/// Runs a motion through a section: calls `record` at t = 0 and after every committed step (sample
+/// `step` = the step index). Returns the number of steps. Throws core::NumericalError on a
+/// non-finite state. With `resume_from`, the section is restored and the run continues after the
+/// checkpoint's step (record is not called for it again): the samples are bitwise those of an
+/// uninterrupted run.
 std::size_t run_water_entry(SlammingSection& section, const WaterEntryMotion& motion,
-                            const std::function<void(const WaterEntrySample&)>& record);
+                            const std::function<void(const WaterEntrySample&)>& record,
+                            const std::optional<WaterEntryCheckpoint>& resume_from = std::nullopt);
 
 }  // namespace hydroflex::slamming
