@@ -46,10 +46,11 @@ struct ShipRecord {
   }
 };
 
-// One step of the record (CSV copies included), no flush.
+// One step of the record, no flush; range(0) = 1: with the CSV copies, 0: results.nc only.
 void BM_RecordOneStep(benchmark::State& state) {
   std::filesystem::remove_all(bench_dir());
-  ResultsWriter writer(bench_dir(), {.case_kind = "bench"}, {.flush_interval_s = 1e9, .write_csv = true});
+  ResultsWriter writer(bench_dir(), {.case_kind = "bench"},
+                       {.flush_interval_s = 1e9, .write_csv = state.range(0) != 0});
   const ShipRecord record(writer);
   double t = 0.0;
   for (auto _ : state) {
@@ -58,7 +59,7 @@ void BM_RecordOneStep(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_RecordOneStep);
+BENCHMARK(BM_RecordOneStep)->Arg(1)->Arg(0);
 
 // A whole 10 000-step run of the record with a flush every `range(0)` steps (100: 100 flushes, far
 // more than the 2 s interval gives a run whose steps take ≥ 0.1 ms), CSV included, finish() and

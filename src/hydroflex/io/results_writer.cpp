@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
+#include <iterator>
 #include <limits>
 
 #include "hydroflex/core/error.hpp"
@@ -425,18 +426,27 @@ void ResultsWriter::end_record() {
 void ResultsWriter::write_csv_row(std::size_t record_id, std::size_t position) {
   auto& record = records_[record_id];
   const double coordinate = record.buffered[position];
-  if (record.scalar_csv) *record.scalar_csv << fmt::format("{}", coordinate);
+  // Formatted into one buffer per file and written at once (the CSV text is most of a step's cost).
+  fmt::memory_buffer line;
+  if (record.scalar_csv) fmt::format_to(std::back_inserter(line), "{}", coordinate);
   for (auto& s : series_) {
     if (s.record != record_id) continue;
     const double* row = s.buffered.data() + position * s.values_per_step;
-    if (s.spec.dimensions.size() == 1 && record.scalar_csv) *record.scalar_csv << fmt::format(",{}", row[0]);
+    if (s.spec.dimensions.size() == 1 && record.scalar_csv)
+      fmt::format_to(std::back_inserter(line), ",{}", row[0]);
     if (s.csv) {
-      *s.csv << fmt::format("{}", coordinate);
-      for (std::size_t j = 0; j < s.values_per_step; ++j) *s.csv << fmt::format(",{}", row[j]);
-      *s.csv << '\n';
+      fmt::memory_buffer series_line;
+      fmt::format_to(std::back_inserter(series_line), "{}", coordinate);
+      for (std::size_t j = 0; j < s.values_per_step; ++j)
+        fmt::format_to(std::back_inserter(series_line), ",{}", row[j]);
+      series_line.push_back('\n');
+      s.csv->write(series_line.data(), static_cast<std::streamsize>(series_line.size()));
     }
   }
-  if (record.scalar_csv) *record.scalar_csv << '\n';
+  if (record.scalar_csv) {
+    line.push_back('\n');
+    record.scalar_csv->write(line.data(), static_cast<std::streamsize>(line.size()));
+  }
 }
 
 void ResultsWriter::flush_csv() {
