@@ -828,7 +828,6 @@ void ResultsWriter::swap_shadow_in() {
 void ResultsWriter::write(const std::string& status, const Attributes& extra) {
   const auto started = std::chrono::steady_clock::now();
   if (!materialised_) materialise();
-  flush_csv();
   append_to_shadow(status, extra);
   swap_shadow_in();
   // Drop the records both files hold.
@@ -847,6 +846,7 @@ void ResultsWriter::write(const std::string& status, const Attributes& extra) {
     }
     record.base = keep_from;
   }
+  flush_csv();  // after results.nc: a CSV that cannot be written does not cost the file its records
   last_flush_ = std::chrono::steady_clock::now();
   last_write_seconds_ = std::chrono::duration<double>(last_flush_ - started).count();
 }
