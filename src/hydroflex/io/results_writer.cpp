@@ -68,7 +68,7 @@ std::string csv_escape(const std::string& text) {
 /// Records per chunk of a record variable: about 64 KiB per chunk, so that a flush rewrites at
 /// most one partly filled chunk per variable and the chunk index stays small.
 std::size_t records_per_chunk(std::size_t values_per_record) {
-  constexpr std::size_t kChunkBytes = 64 * 1024;
+  constexpr std::size_t kChunkBytes = std::size_t{64} * 1024;
   return std::clamp<std::size_t>(kChunkBytes / (sizeof(double) * std::max<std::size_t>(values_per_record, 1)),
                                  1, 8192);
 }
@@ -107,7 +107,10 @@ void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::st
   if (node.IsMap()) {
     for (const auto& item : node) {
       const auto key = item.first.as<std::string>();
-      flatten(item.second, prefix.empty() ? key : prefix + "." + key, out);
+      std::string path = prefix;
+      if (!path.empty()) path += '.';
+      path += key;
+      flatten(item.second, path, out);
     }
     return;
   }
@@ -363,7 +366,10 @@ void ResultsWriter::open_csv_files() {
         for (std::size_t j = 0; j < dimension_size(dim); ++j) {
           const std::string entry =
               labels != labels_.end() ? labels->second[j] : dim + "_" + std::to_string(j);
-          next.push_back(prefix.empty() ? entry : prefix + ":" + entry);
+          std::string column = prefix;
+          if (!column.empty()) column += ':';
+          column += entry;
+          next.push_back(std::move(column));
         }
       }
       columns = std::move(next);
