@@ -159,9 +159,16 @@ TEST(WaterEntryCase, KilledRunResumesToTheUninterruptedResults) {
           "--gtest_filter=WaterEntryCase.DISABLED_RunToBeKilled", static_cast<char*>(nullptr));
     _exit(127);
   }
+  // Kill at a random step between 1 000 and 20 000 of the 30 000 (polling the flushed file).
   std::mt19937 random(static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
-  std::this_thread::sleep_for(
-      std::chrono::milliseconds(std::uniform_int_distribution<int>(300, 1500)(random)));
+  const auto target = static_cast<std::size_t>(std::uniform_int_distribution<int>(1000, 20000)(random));
+  for (int poll = 0; poll < 3000; ++poll) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    try {
+      if (io::ResultsFile(killed_dir / "results.nc").dimension("time") >= target) break;
+    } catch (const core::Error&) {  // not written yet, or no time dimension yet
+    }
+  }
   kill(child, SIGKILL);
   int status = 0;
   waitpid(child, &status, 0);
