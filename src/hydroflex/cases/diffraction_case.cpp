@@ -92,6 +92,7 @@ class DiffractionRun final : public PreparedRun {
         add("froude_krylov_magnitude", per_amplitude, "|Froude-Krylov part of X_j| per m of wave amplitude",
             true, [](std::complex<double> v) { return std::abs(v); })};
     std::vector<io::ResultsWriter::VariableId> ids;
+    ids.reserve(names.size());
     for (const auto& name : names) {
       ids.push_back(writer.add_time_series(
           {fmt::format("force_{}", name),
