@@ -135,7 +135,6 @@ class HullDiffractionRun final : public PreparedRun {
 
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();
-    const std::size_t warnings_before = core::warning_count();
     const PlacedHullFlow flow = place_hull_flow(input_.rankine);
     const double gravity = input_.rankine.water.gravity;
     rankine::DiffractionOptions options;
@@ -154,7 +153,7 @@ class HullDiffractionRun final : public PreparedRun {
     }
     io::ResultsWriter writer(context.output_directory,
                              {"diffraction", input_.case_file, input_.case_text,
-                              "diffraction: exciting forces on a hull in regular waves"});
+                              "diffraction: exciting forces on a hull in regular waves", input_files()});
     const std::vector<double> omega(result.frequencies.data(),
                                     result.frequencies.data() + result.frequencies.size());
     if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
@@ -176,9 +175,9 @@ class HullDiffractionRun final : public PreparedRun {
     summary.notes.push_back(
         fmt::format("time step {:.4g} s (stability limit {:.4g} s, grid estimate {:.4g} s)",
                     options.time_step, result.stable_time_step, flow.setup.estimated_stable_time_step));
-    writer.finish(summary);
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count() - warnings_before;
+    summary.warnings = core::warning_count();
+    writer.finish(summary);
     summary.notes.push_back("results: " + writer.path().string());
     return summary;
   }
@@ -319,7 +318,6 @@ class HullMotionsRun final : public PreparedRun {
 
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();
-    const std::size_t warnings_before = core::warning_count();
     const PlacedHullFlow flow = place_hull_flow(input_.rankine);
     const double gravity = input_.rankine.water.gravity;
     const HullBodyModel model = hull_body_model(flow, input_);
@@ -385,9 +383,10 @@ class HullMotionsRun final : public PreparedRun {
     } catch (const core::InputError& e) {
       throw_on_case_keys(e, input_.case_file);
     }
-    io::ResultsWriter writer(context.output_directory, {"motions", input_.case_file, input_.case_text,
-                                                        input_.decay ? "motions: free decay of a hull"
-                                                                     : "motions: hull in regular waves"});
+    io::ResultsWriter writer(context.output_directory,
+                             {"motions", input_.case_file, input_.case_text,
+                              input_.decay ? "motions: free decay of a hull" : "motions: hull in regular waves",
+                              input_files()});
     const std::vector<double> omega(result.frequencies.data(),
                                     result.frequencies.data() + result.frequencies.size());
     if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
@@ -443,9 +442,9 @@ class HullMotionsRun final : public PreparedRun {
                                        rankine::dof_name(result.dofs[d])));
       }
     }
-    writer.finish(summary);
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count() - warnings_before;
+    summary.warnings = core::warning_count();
+    writer.finish(summary);
     summary.notes.push_back("results: " + writer.path().string());
     return summary;
   }
@@ -490,6 +489,126 @@ void write_hull_scalars(io::ResultsWriter& writer, const PlacedHullFlow& flow,
   // at speed, ω_e = ω − kU cos β).
   if (!omega.empty())
     writer.add_variable({"encounter_frequency", {"omega"}, "rad s-1", "encounter frequency omega_e"}, omega);
+}
+
+// Batch writers of a finished hull run (the built-in body's runs append per frequency instead).
+void write_diffraction_results(io::ResultsWriter& writer, const rankine::DiffractionResult& result,
+                               const std::vector<FrequencyAxis>& axes) {
+  const auto nw = static_cast<std::size_t>(result.frequencies.size());
+  const auto nd = result.dofs.size();
+  writer.add_dimension("omega", nw);
+  writer.add_dimension("dof", nd);
+  std::vector<std::string> names;
+  for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
+  writer.add_labels("dof", names);
+  const std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
+  writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"}, omega);
+  for (const auto& axis : axes) writer.add_variable({axis.name, {"omega"}, "1", axis.long_name}, axis.values);
+  const auto table = [&](const std::vector<std::vector<std::complex<double>>>& x, auto part) {
+    std::vector<double> values;
+    for (const auto& row : x) {
+      for (const auto& v : row) values.push_back(part(v));
+    }
+    return values;
+  };
+  const char* per_amplitude = "N m-1";
+  writer.add_variable({"exciting_force_magnitude",
+                       {"omega", "dof"},
+                       per_amplitude,
+                       "|X_j| per m of wave amplitude (N/m; N m/m for rotations)"},
+                      table(result.exciting_force, [](std::complex<double> v) { return std::abs(v); }));
+  writer.add_variable(
+      {"exciting_force_phase",
+       {"omega", "dof"},
+       "rad",
+       "arg X_j: F_j(t) = Re[A X_j exp(i omega t)] with the incident crest at the origin at t = 0 "
+       "(zeta_I(0,0,t) = A cos omega t); positive: the force leads the crest"},
+      table(result.exciting_force, [](std::complex<double> v) { return std::arg(v); }));
+  writer.add_variable(
+      {"exciting_force_re", {"omega", "dof"}, per_amplitude, "Re X_j per m of wave amplitude"},
+      table(result.exciting_force, [](std::complex<double> v) { return v.real(); }));
+  writer.add_variable(
+      {"exciting_force_im", {"omega", "dof"}, per_amplitude, "Im X_j per m of wave amplitude"},
+      table(result.exciting_force, [](std::complex<double> v) { return v.imag(); }));
+  writer.add_variable({"froude_krylov_magnitude",
+                       {"omega", "dof"},
+                       per_amplitude,
+                       "|Froude-Krylov part of X_j| per m of wave amplitude"},
+                      table(result.froude_krylov_force, [](std::complex<double> v) { return std::abs(v); }));
+  std::vector<io::ResultsWriter::VariableId> ids;
+  for (const auto& name : names) {
+    ids.push_back(writer.add_time_series(
+        {fmt::format("force_{}", name),
+         {"time"},
+         "N",
+         fmt::format("exciting force on {} at the last frequency, wave amplitude A (N; N m for rotations)",
+                     name)}));
+  }
+  for (Eigen::Index n = 0; n < result.times.size(); ++n) {
+    writer.begin_step(result.times[n]);
+    for (std::size_t d = 0; d < nd; ++d) writer.set(ids[d], result.force_series[d][n]);
+    writer.end_step();
+  }
+}
+
+void write_motion_results(io::ResultsWriter& writer, const rankine::MotionResult& result,
+                          const std::vector<FrequencyAxis>& axes) {
+  const auto nd = result.dofs.size();
+  std::vector<std::string> names;
+  for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
+  writer.add_dimension("dof", nd);
+  writer.add_labels("dof", names);
+  if (result.frequencies.size() > 0) {
+    const auto nw = static_cast<std::size_t>(result.frequencies.size());
+    writer.add_dimension("omega", nw);
+    const std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
+    writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"}, omega);
+    for (const auto& axis : axes)
+      writer.add_variable({axis.name, {"omega"}, "1", axis.long_name}, axis.values);
+    const auto table = [&](auto part) {
+      std::vector<double> values;
+      for (const auto& row : result.rao) {
+        for (const auto& v : row) values.push_back(part(v));
+      }
+      return values;
+    };
+    writer.add_variable(
+        {"rao_magnitude", {"omega", "dof"}, "m m-1", "|xi_j| per m of wave amplitude (rad/m for rotations)"},
+        table([](std::complex<double> v) { return std::abs(v); }));
+    writer.add_variable({"rao_phase",
+                         {"omega", "dof"},
+                         "rad",
+                         "arg xi_j: q_j(t) = Re[A xi_j exp(i omega t)] with zeta_I(0,0,t) = A cos omega t"},
+                        table([](std::complex<double> v) { return std::arg(v); }));
+    writer.add_variable({"rao_re", {"omega", "dof"}, "m m-1", "Re xi_j"},
+                        table([](std::complex<double> v) { return v.real(); }));
+    writer.add_variable({"rao_im", {"omega", "dof"}, "m m-1", "Im xi_j"},
+                        table([](std::complex<double> v) { return v.imag(); }));
+  }
+  writer.add_variable(
+      {"added_mass_inf", {"dof", "dof"}, "kg", "infinite-frequency added mass a0 (SI)"},
+      std::vector<double>(result.added_mass_infinite.data(),
+                          result.added_mass_infinite.data() + result.added_mass_infinite.size()));
+  std::vector<io::ResultsWriter::VariableId> motion_ids, velocity_ids;
+  for (std::size_t d = 0; d < nd; ++d) {
+    const bool rotation = static_cast<int>(result.dofs[d]) >= 3;
+    motion_ids.push_back(writer.add_time_series({fmt::format("motion_{}", names[d]),
+                                                 {"time"},
+                                                 rotation ? "rad" : "m",
+                                                 fmt::format("{} displacement", names[d])}));
+    velocity_ids.push_back(writer.add_time_series({fmt::format("velocity_{}", names[d]),
+                                                   {"time"},
+                                                   rotation ? "rad s-1" : "m s-1",
+                                                   fmt::format("{} velocity", names[d])}));
+  }
+  for (Eigen::Index n = 0; n < result.times.size(); ++n) {
+    writer.begin_step(result.times[n]);
+    for (std::size_t d = 0; d < nd; ++d) {
+      writer.set(motion_ids[d], result.motion[d][n]);
+      writer.set(velocity_ids[d], result.velocity[d][n]);
+    }
+    writer.end_step();
+  }
 }
 
 std::unique_ptr<PreparedRun> prepare_hull_diffraction(io::CaseDocument& doc, io::CaseNode root) {

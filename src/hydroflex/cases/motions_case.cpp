@@ -8,11 +8,13 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "hydroflex/cases/diffraction_case.hpp"
 #include "hydroflex/cases/rankine_case_input.hpp"
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/io/results_writer.hpp"
@@ -45,9 +47,10 @@ class MotionsRun final : public PreparedRun {
  public:
   explicit MotionsRun(MotionsInput input) : input_(std::move(input)) {}
 
+  [[nodiscard]] bool can_resume() const override { return !input_.decay; }
+
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();
-    const std::size_t warnings_before = core::warning_count();
     auto setup = make_rankine_setup(input_.rankine);
     const double radius = input_.rankine.settings.radius;
     const double rho = input_.rankine.density, g = input_.rankine.gravity;
@@ -80,24 +83,106 @@ class MotionsRun final : public PreparedRun {
     spdlog::info("motions: hemisphere a = {} m, {} body + {} free-surface panels per quarter, dt = {} s, {}",
                  radius, setup.hemisphere.body.size(), setup.hemisphere.free_surface.size(),
                  options.time_step, input_.decay ? "free decay" : "regular waves");
+    io::ResultsWriter writer(
+        context.output_directory,
+        {"motions", input_.case_file, input_.case_text,
+         input_.decay ? "motions: free decay" : "motions: response in regular waves", input_files()},
+        {.resume = context.resume && can_resume()});
+    if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
+    const auto nd = options.dofs.size();
+    std::vector<std::string> names;
+    for (const auto dof : options.dofs) names.emplace_back(rankine::dof_name(dof));
+    writer.add_dimension("dof", nd);
+    writer.add_labels("dof", names);
+    std::function<void(Eigen::Index, const rankine::MotionResult&)> record_frequency;
+    if (!input_.decay) {
+      // One record per frequency, appended as soon as every dof is done at it.
+      writer.add_record_dimension({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"});
+      const auto id_ka =
+          writer.add_time_series({"ka", {"omega"}, "1", "deep-water wavenumber times body radius"});
+      using Part = double (*)(std::complex<double>);
+      std::vector<std::pair<io::ResultsWriter::VariableId, Part>> rao_variables;
+      rao_variables.emplace_back(
+          writer.add_time_series({"rao_magnitude",
+                                  {"omega", "dof"},
+                                  "m m-1",
+                                  "|xi_j| per m of wave amplitude (rad/m for rotations)"}),
+          [](std::complex<double> v) { return std::abs(v); });
+      rao_variables.emplace_back(
+          writer.add_time_series(
+              {"rao_phase",
+               {"omega", "dof"},
+               "rad",
+               "arg xi_j: q_j(t) = Re[A xi_j exp(i omega t)] with zeta_I(0,0,t) = A cos omega t"}),
+          [](std::complex<double> v) { return std::arg(v); });
+      rao_variables.emplace_back(writer.add_time_series({"rao_re", {"omega", "dof"}, "m m-1", "Re xi_j"}),
+                                 [](std::complex<double> v) { return v.real(); });
+      rao_variables.emplace_back(writer.add_time_series({"rao_im", {"omega", "dof"}, "m m-1", "Im xi_j"}),
+                                 [](std::complex<double> v) { return v.imag(); });
+      record_frequency = [&writer, id_ka, rao_variables, nd, radius, g](Eigen::Index w,
+                                                                        const rankine::MotionResult& so_far) {
+        const double omega = so_far.frequencies[w];
+        writer.begin_record("omega", omega);
+        writer.set(id_ka, omega * omega * radius / g);
+        std::vector<double> values(nd);
+        for (const auto& [id, part] : rao_variables) {
+          for (std::size_t d = 0; d < nd; ++d) values[d] = part(so_far.rao[static_cast<std::size_t>(w)][d]);
+          writer.set(id, values);
+        }
+        writer.end_record();
+        writer.flush();  // a frequency costs seconds: keep every finished one
+      };
+    }
+    std::vector<io::ResultsWriter::VariableId> motion_ids, velocity_ids;
+    for (std::size_t d = 0; d < nd; ++d) {
+      const bool rotation = static_cast<int>(options.dofs[d]) >= 3;
+      motion_ids.push_back(writer.add_time_series({fmt::format("motion_{}", names[d]),
+                                                   {"time"},
+                                                   rotation ? "rad" : "m",
+                                                   fmt::format("{} displacement", names[d])}));
+      velocity_ids.push_back(writer.add_time_series({fmt::format("velocity_{}", names[d]),
+                                                     {"time"},
+                                                     rotation ? "rad s-1" : "m s-1",
+                                                     fmt::format("{} velocity", names[d])}));
+    }
+    if (!input_.decay) {
+      // --resume: the frequencies already in results.nc are skipped (each frequency's run starts
+      // from rest in calm water); with all of them there, the last one runs again for the series.
+      const std::vector<double> all_frequencies = options.frequencies;
+      std::size_t resumed_frequencies = 0;
+      if (can_resume() && context.resume) {
+        (void)writer.resume_from_existing();
+        resumed_frequencies = writer.records("omega");
+        HYDROFLEX_VERIFY(resumed_frequencies <= all_frequencies.size(),
+                         "more frequencies in results.nc than in the case");
+      }
+      const bool append = resumed_frequencies < all_frequencies.size();
+      options.frequencies.assign(
+          all_frequencies.begin() +
+              static_cast<std::ptrdiff_t>(append ? resumed_frequencies : resumed_frequencies - 1),
+          all_frequencies.end());
+      options.on_frequency_done = [&record_frequency, append](Eigen::Index w,
+                                                              const rankine::MotionResult& so_far) {
+        if (append) record_frequency(w, so_far);
+      };
+    }
+    std::unique_ptr<core::ProgressReporter> progress;
+    options.on_step = progress_callback(progress, "motions");
     const auto result =
         rankine::compute_motions(setup.hemisphere.body, setup.hemisphere.free_surface, options);
-
-    io::ResultsWriter writer(context.output_directory,
-                             {"motions", input_.case_file, input_.case_text,
-                              input_.decay ? "motions: free decay" : "motions: response in regular waves"});
-    if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
-    std::vector<FrequencyAxis> axes;
-    if (!input_.decay) {
-      axes.push_back({"ka", "deep-water wavenumber times body radius",
-                      ka_of(std::vector<double>(result.frequencies.data(),
-                                                result.frequencies.data() + result.frequencies.size()),
-                            radius, g)});
+    if (progress) progress->finish();
+    writer.add_variable(
+        {"added_mass_inf", {"dof", "dof"}, "kg", "infinite-frequency added mass a0 (SI)"},
+        std::vector<double>(result.added_mass_infinite.data(),
+                            result.added_mass_infinite.data() + result.added_mass_infinite.size()));
+    for (Eigen::Index n = 0; n < result.times.size(); ++n) {
+      writer.begin_step(result.times[n]);
+      for (std::size_t d = 0; d < nd; ++d) {
+        writer.set(motion_ids[d], result.motion[d][n]);
+        writer.set(velocity_ids[d], result.velocity[d][n]);
+      }
+      writer.end_step();
     }
-    write_motion_results(writer, result, axes);
-    const auto nd = result.dofs.size();
-    std::vector<std::string> names;
-    for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
     core::RunSummary summary;
     summary.case_kind = "motions";
     summary.steps = static_cast<std::size_t>(result.steps);
@@ -119,9 +204,9 @@ class MotionsRun final : public PreparedRun {
         }
       }
     }
-    writer.finish(summary);
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count() - warnings_before;
+    summary.warnings = core::warning_count();
+    writer.finish(summary);
     summary.notes.push_back("results: " + writer.path().string());
     return summary;
   }
@@ -142,73 +227,12 @@ Vec3 read_vector(io::CaseNode& node, const char* key, const Vec3& default_value,
 
 }  // namespace
 
-void write_motion_results(io::ResultsWriter& writer, const rankine::MotionResult& result,
-                          const std::vector<FrequencyAxis>& axes) {
-  const auto nd = result.dofs.size();
-  std::vector<std::string> names;
-  for (const auto dof : result.dofs) names.emplace_back(rankine::dof_name(dof));
-  writer.add_dimension("dof", nd);
-  writer.add_labels("dof", names);
-  if (result.frequencies.size() > 0) {
-    const auto nw = static_cast<std::size_t>(result.frequencies.size());
-    writer.add_dimension("omega", nw);
-    const std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
-    writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"}, omega);
-    for (const auto& axis : axes)
-      writer.add_variable({axis.name, {"omega"}, "1", axis.long_name}, axis.values);
-    const auto table = [&](auto part) {
-      std::vector<double> values;
-      for (const auto& row : result.rao) {
-        for (const auto& v : row) values.push_back(part(v));
-      }
-      return values;
-    };
-    writer.add_variable(
-        {"rao_magnitude", {"omega", "dof"}, "m m-1", "|xi_j| per m of wave amplitude (rad/m for rotations)"},
-        table([](std::complex<double> v) { return std::abs(v); }));
-    writer.add_variable({"rao_phase",
-                         {"omega", "dof"},
-                         "rad",
-                         "arg xi_j: q_j(t) = Re[A xi_j exp(i omega t)] with zeta_I(0,0,t) = A cos omega t"},
-                        table([](std::complex<double> v) { return std::arg(v); }));
-    writer.add_variable({"rao_re", {"omega", "dof"}, "m m-1", "Re xi_j"},
-                        table([](std::complex<double> v) { return v.real(); }));
-    writer.add_variable({"rao_im", {"omega", "dof"}, "m m-1", "Im xi_j"},
-                        table([](std::complex<double> v) { return v.imag(); }));
-  }
-  writer.add_variable(
-      {"added_mass_inf", {"dof", "dof"}, "kg", "infinite-frequency added mass a0 (SI)"},
-      std::vector<double>(result.added_mass_infinite.data(),
-                          result.added_mass_infinite.data() + result.added_mass_infinite.size()));
-  std::vector<io::ResultsWriter::VariableId> motion_ids, velocity_ids;
-  for (std::size_t d = 0; d < nd; ++d) {
-    const bool rotation = static_cast<int>(result.dofs[d]) >= 3;
-    motion_ids.push_back(writer.add_time_series({fmt::format("motion_{}", names[d]),
-                                                 {"time"},
-                                                 rotation ? "rad" : "m",
-                                                 fmt::format("{} displacement", names[d])}));
-    velocity_ids.push_back(writer.add_time_series({fmt::format("velocity_{}", names[d]),
-                                                   {"time"},
-                                                   rotation ? "rad s-1" : "m s-1",
-                                                   fmt::format("{} velocity", names[d])}));
-  }
-  for (Eigen::Index n = 0; n < result.times.size(); ++n) {
-    writer.begin_step(result.times[n]);
-    for (std::size_t d = 0; d < nd; ++d) {
-      writer.set(motion_ids[d], result.motion[d][n]);
-      writer.set(velocity_ids[d], result.velocity[d][n]);
-    }
-    writer.end_step();
-  }
-}
-
 std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode root) {
   if (root.has("hull")) return prepare_hull_motions(doc, root);
   MotionsInput in;
   in.case_file = doc.display_name();
   in.reference = read_reference_table(root);
-  in.case_text = doc.resolved_text();
-  in.rankine = read_rankine_case_input(root, "motions");
+  in.rankine = read_rankine_case_input(root, "motions", root.has("decay"));
   in.dofs = read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave});
   const double a = std::isfinite(in.rankine.settings.radius) ? in.rankine.settings.radius : 1.0;
   // Defaults: a uniform solid hemisphere of the displaced mass (floating equilibrium).
@@ -222,12 +246,35 @@ std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode
   in.radii = read_vector(mass, "radii_of_gyration", Vec3(r_horizontal, r_horizontal, r_vertical),
                          io::NumberRange::non_negative());
   mass.finish();
-  in.springs = read_springs(root);
+  auto springs = root.section("springs");
+  for (const auto dof : {rankine::RigidDof::surge, rankine::RigidDof::sway, rankine::RigidDof::heave,
+                         rankine::RigidDof::roll, rankine::RigidDof::pitch, rankine::RigidDof::yaw}) {
+    const std::string name(rankine::dof_name(dof));
+    if (springs.has(name)) {
+      const bool rotation = static_cast<int>(dof) >= 3;
+      in.springs.emplace_back(
+          dof, springs.number(name, 0.0, io::NumberRange::non_negative(), rotation ? "N m/rad" : "N/m"));
+    }
+  }
+  springs.finish();
   const bool has_decay = root.has("decay"), has_waves = root.has("waves");
   if (has_decay && has_waves) root.problem("decay", "expected either `decay` or `waves`, found both");
   if (!has_decay && !has_waves) root.problem("waves", "expected `decay: {dof, initial}` or `waves: {...}`");
   if (has_decay) {
-    in.decay = read_decay(root, in.dofs);
+    auto decay = root.section("decay");
+    rankine::DecaySpec spec;
+    const std::string dof = decay.required_text("dof");
+    try {
+      spec.dof = rankine::dof_from_name(dof);
+      bool listed = false;
+      for (const auto d : in.dofs) listed = listed || d == spec.dof;
+      if (!listed) decay.problem("dof", fmt::format("expected one of the listed `dofs`, found {}", dof));
+    } catch (const core::InputError& e) {
+      decay.problem("dof", e.problems().front().message);
+    }
+    spec.initial = decay.required_number("initial", io::NumberRange::any(), "m or rad");
+    decay.finish();
+    in.decay = spec;
   } else if (has_waves) {
     if (in.rankine.duration) {
       root.problem("time",
@@ -239,6 +286,7 @@ std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode
     waves.finish();
   }
   if (!doc.ok()) return nullptr;
+  in.case_text = doc.resolved_text();  // after every key is read: the resolved case, defaults included
   return std::make_unique<MotionsRun>(std::move(in));
 }
 

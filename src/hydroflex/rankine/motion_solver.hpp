@@ -51,6 +51,8 @@ struct DecaySpec {
   double duration = 40.0;  ///< s
 };
 
+struct MotionResult;
+
 struct MotionOptions : WaveRunOptions {
   std::vector<RigidDof> dofs{RigidDof::surge, RigidDof::heave};
   RigidBodyModel body;
@@ -63,6 +65,10 @@ struct MotionOptions : WaveRunOptions {
   /// Froude–Krylov force and the linear restoring −C q (the springs stay). The free dofs must then
   /// form one parity group (the nonlinear load couples them all).
   std::function<VectorX(Eigen::Index frequency, double time, const VectorX& motions)> nonlinear_load;
+  /// Incremental results (optional, wave runs only): called once per frequency, in order, as soon
+  /// as frequency index `frequency` is done for every dof (during the last active parity group's
+  /// runs), with the result so far (rao[frequency] is final).
+  std::function<void(Eigen::Index frequency, const MotionResult& so_far)> on_frequency_done;
 };
 
 struct MotionResult {
