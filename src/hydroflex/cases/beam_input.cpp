@@ -3,11 +3,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/input_file.hpp"
 
 namespace hydroflex::cases {
 namespace {
@@ -52,7 +53,13 @@ structure::EndCondition end_from(const std::string& name) {
 
 /// Point masses from a CSV with named columns (the ISSC 2021 segment table's names).
 void read_point_mass_file(io::CaseNode beam, const std::filesystem::path& path, BeamInput& input) {
-  std::ifstream in(path);
+  std::istringstream in;
+  try {
+    in.str(core::read_input_file(path, "point-mass table"));  // regular files only, size-limited
+  } catch (const core::InputError& e) {
+    beam.problem("point_masses_file", e.problems().front().to_string());
+    return;
+  }
   std::string line;
   int number = 0;
   std::vector<std::string> header;
@@ -85,7 +92,10 @@ void read_point_mass_file(io::CaseNode beam, const std::filesystem::path& path, 
       const auto it = column.find(name);
       if (it == column.end() || it->second >= cells.size() || cells[it->second].empty()) return fallback;
       try {
-        return std::stod(cells[it->second]);
+        std::size_t used = 0;
+        const double parsed = std::stod(cells[it->second], &used);
+        if (used != cells[it->second].size() || !std::isfinite(parsed)) throw std::invalid_argument("");
+        return parsed;
       } catch (const std::exception&) {
         beam.problem("point_masses_file", fmt::format("{}:{}: column '{}' is not a number: '{}'",
                                                       path.string(), number, name, cells[it->second]));

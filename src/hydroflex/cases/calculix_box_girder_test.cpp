@@ -79,7 +79,34 @@ TEST(CalculixBoxGirder, FailingRunQuotesCalculixError) {
     EXPECT_NE(message.find("*ERROR reading *BOUNDARY: node set NOSUCHSET"), std::string::npos) << message;
   }
   options.executable = "ccx-does-not-exist";
-  EXPECT_THROW((void)structure::run_calculix(kExample / "box_girder.inp", options), core::InputError);
+  try {
+    (void)structure::run_calculix(kExample / "box_girder.inp", options);
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("could not be started"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(log: "), std::string::npos) << e.what();
+  }
+}
+
+// ccx runs without a shell: a work directory whose name holds quotes, blanks and `;` is just a
+// name. A program that does not finish is stopped at the timeout, and the error names its log.
+TEST(CalculixBoxGirder, NoShellAndATimeout) {
+  structure::CalculixOptions options;
+  options.work_directory = kOut / "it's a dir; echo x";
+  const structure::FeModes fe = structure::run_calculix(kExample / "box_girder.inp", options);
+  EXPECT_EQ(fe.num_modes(), 20U);
+  const fs::path slow = kOut / "slow_ccx.sh";
+  std::ofstream(slow) << "#!/bin/sh\nsleep 30\n";
+  fs::permissions(slow, fs::perms::owner_all);
+  options.executable = slow.string();
+  options.timeout_s = 0.5;
+  try {
+    (void)structure::run_calculix(kExample / "box_girder.inp", options);
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did not finish within 0.5 s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ccx.log"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

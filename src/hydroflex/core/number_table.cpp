@@ -3,11 +3,11 @@
 #include "hydroflex/core/number_table.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/input_file.hpp"
 
 namespace hydroflex::core {
 
@@ -39,8 +39,8 @@ std::size_t NumberTable::column(const std::string& name) const {
 NumberTable read_number_table(const std::filesystem::path& path) {
   NumberTable table;
   table.source = path.string();
-  std::ifstream file(path);
-  if (!file) throw InputError(table.source, 0, "", "cannot open the table file");
+  // Regular files only, size-limited, gunzipped when compressed (core/input_file.hpp).
+  std::istringstream file(read_input_file(path, "table file"));
   std::string line;
   int line_number = 0;
   bool header = true;

@@ -1,7 +1,5 @@
 #include "hydroflex/geometry/mesh_readers.hpp"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -13,6 +11,7 @@
 #include <unordered_map>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/input_file.hpp"
 #include "hydroflex/core/log.hpp"
 
 namespace hydroflex::geometry {
@@ -22,6 +21,12 @@ namespace {
 [[noreturn]] void fail(const std::filesystem::path& file, int line, const std::string& message) {
   throw core::InputError(file.string(), line, "", message);
 }
+
+/// Largest count (points, cells, panels, nodes) a hull file may declare: far beyond what the panel
+/// methods can solve, small enough that reserving it cannot exhaust memory (docs/user/hydrostatics.md).
+constexpr long long kMaxMeshItems = 10'000'000;
+/// Largest |coordinate| accepted in a hull file, in file units (10⁹: a 400 m ship in µm fits).
+constexpr double kMaxCoordinate = 1e9;
 
 std::string lower(std::string_view text) {
   std::string out(text);
@@ -50,6 +55,8 @@ class LineReader {
   }
   [[nodiscard]] int line_number() const { return line_number_; }
   [[nodiscard]] const std::filesystem::path& file() const { return file_; }
+  /// Bytes after the current line: an upper bound on what is left to read.
+  [[nodiscard]] std::size_t bytes_left() const { return pos_ >= text_.size() ? 0 : text_.size() - pos_; }
 
  private:
   const std::string& text_;
@@ -121,71 +128,40 @@ std::optional<double> parse_double(std::string_view token) {
 
 double number(std::string_view token, const LineReader& reader, const char* what) {
   const auto value = parse_double(token);
-  if (!value || !std::isfinite(*value))
+  if (!value || !std::isfinite(*value)) {
     fail(reader.file(), reader.line_number(),
          std::string("expected a number for ") + what + ", found '" + std::string(token) + "'");
+  }
   return *value;
 }
 
 long long integer(std::string_view token, const LineReader& reader, const char* what) {
   long long value = 0;
   const auto result = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (result.ec != std::errc() || result.ptr != token.data() + token.size())
+  if (result.ec != std::errc() || result.ptr != token.data() + token.size()) {
     fail(reader.file(), reader.line_number(),
          std::string("expected an integer for ") + what + ", found '" + std::string(token) + "'");
+  }
   return value;
 }
 
-std::string gunzip(const std::string& data, const std::filesystem::path& file) {
-  z_stream stream{};
-  if (inflateInit2(&stream, 15 + 32) != Z_OK) fail(file, 0, "cannot initialise zlib");
-  std::string out;
-  // The gzip trailer holds the uncompressed size modulo 2³²: size the buffer once.
-  std::uint32_t trailer_size = 0;
-  if (data.size() >= 18) std::memcpy(&trailer_size, data.data() + data.size() - 4, 4);
-  out.resize(std::max<std::size_t>({std::size_t{trailer_size} + 1, data.size() * 2, std::size_t{1} << 16}));
-  stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-  stream.avail_in = static_cast<uInt>(data.size());
-  std::size_t produced = 0;
-  int status = Z_OK;
-  while (status != Z_STREAM_END) {
-    if (produced == out.size()) out.resize(out.size() * 2);
-    stream.next_out = reinterpret_cast<Bytef*>(out.data() + produced);
-    stream.avail_out = static_cast<uInt>(std::min<std::size_t>(out.size() - produced, 1U << 30U));
-    const uInt before = stream.avail_out;
-    status = inflate(&stream, Z_NO_FLUSH);
-    produced += before - stream.avail_out;
-    if (status == Z_STREAM_END) break;
-    if (status != Z_OK && status != Z_BUF_ERROR) {
-      inflateEnd(&stream);
-      fail(file, 0, "corrupt gzip data (zlib error " + std::to_string(status) + ")");
-    }
-    if (status == Z_BUF_ERROR && stream.avail_in == 0) {
-      inflateEnd(&stream);
-      fail(file, 0, "truncated gzip data");
-    }
+/// A count read from a file, checked before anything is sized by it: within [minimum,
+/// kMaxMeshItems]. Whether the file really holds that many items is found while reading them.
+std::size_t checked_count(long long count, long long minimum, const LineReader& reader,
+                          const std::string& what, long long maximum = kMaxMeshItems) {
+  if (count < minimum || count > maximum) {
+    fail(reader.file(), reader.line_number(),
+         "expected " + what + " in [" + std::to_string(minimum) + ", " + std::to_string(maximum) +
+             "], found " + std::to_string(count));
   }
-  inflateEnd(&stream);
-  out.resize(produced);
-  return out;
+  return static_cast<std::size_t>(count);
 }
 
-std::string read_bytes(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) fail(file, 0, "hull file not found");
-  if (std::filesystem::is_directory(file, ec)) fail(file, 0, "hull file is a directory");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) fail(file, 0, "hull file cannot be opened for reading");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) fail(file, 0, "error while reading the hull file");
-  return data;
-}
-
-std::string maybe_gunzip(std::string data, const std::filesystem::path& file) {
-  if (data.size() >= 2 && static_cast<unsigned char>(data[0]) == 0x1f &&
-      static_cast<unsigned char>(data[1]) == 0x8b)
-    return gunzip(data, file);
-  return data;
+/// How many of `count` values to reserve: no more than the rest of the file can hold (a value
+/// takes at least one character and a separator), so that a count the file does not back up
+/// never allocates.
+std::size_t bounded_reserve(std::size_t count, const LineReader& reader) {
+  return std::min(count, reader.bytes_left() / 2 + 1);
 }
 
 /// Orient the faces (normals into the hull). A file whose panels are all reversed simply uses the
@@ -193,13 +169,27 @@ std::string maybe_gunzip(std::string data, const std::filesystem::path& file) {
 /// with their neighbours.
 HullMesh finish_mesh(const HullMesh& mesh, const std::filesystem::path& file) {
   if (mesh.num_panels() == 0) fail(file, 0, "the file holds no panels");
+  if (mesh.num_panels() > static_cast<std::size_t>(kMaxMeshItems)) {
+    fail(file, 0,
+         "expected at most " + std::to_string(kMaxMeshItems) + " panels, found " +
+             std::to_string(mesh.num_panels()));
+  }
+  for (std::size_t i = 0; i < mesh.num_vertices(); ++i) {
+    const Vec3& p = mesh.vertices()[i];
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      fail(file, 0,
+           "expected vertex coordinates of magnitude at most 1e9 (file units), found (" +
+               std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")");
+    }
+  }
   std::size_t flipped = 0;
   HullMesh oriented = mesh.oriented(&flipped);
-  if (flipped > 0 && flipped < mesh.num_panels())
+  if (flipped > 0 && flipped < mesh.num_panels()) {
     core::warn(
         "{}: {} of {} panels had normals inconsistent with their neighbours; reoriented (normals into "
         "the hull, method.md §1.5)",
         file.string(), flipped, mesh.num_panels());
+  }
   return oriented;
 }
 
@@ -282,7 +272,9 @@ HullFormat infer_hull_format(const std::filesystem::path& file) {
            "'; known: .stl, .gdf, .hst, .vtk, .csv (offsets), optionally .gz; or give `format:`");
 }
 
-std::string read_file_text(const std::filesystem::path& file) { return maybe_gunzip(read_bytes(file), file); }
+std::string read_file_text(const std::filesystem::path& file) {
+  return core::read_input_file(file, "hull file");
+}
 
 // ---------------------------------------------------------------------------------------------- STL
 
@@ -355,12 +347,17 @@ HullMesh read_stl(const std::filesystem::path& file) {
       } else if (key == "facet" || key == "outer") {
         if (!seen_solid) fail(file, reader.line_number(), "ASCII STL must begin with 'solid'");
       } else if (key == "endloop") {
-        if (vertices_in_facet != 3)
+        if (vertices_in_facet != 3) {
           fail(file, reader.line_number(),
                "a facet needs 3 vertices, found " + std::to_string(vertices_in_facet) +
                    " (only triangles are valid STL)");
+        }
         vertices_in_facet = 0;
       } else if (key == "endfacet" || key == "endsolid") {
+      } else if (!seen_solid) {
+        fail(file, reader.line_number(),
+             "not an STL file: neither binary (" + std::to_string(data.size()) +
+                 " bytes, not 84 + 50 × the declared triangle count) nor ASCII (no 'solid' line first)");
       } else {
         fail(file, reader.line_number(), "unexpected STL line '" + std::string(line) + "'");
       }
@@ -391,23 +388,23 @@ HullMesh read_gdf(const std::filesystem::path& file) {
   const long long isy = integer(t[1], reader, "ISY");
   t = next_line("the NPAN line");
   if (t.empty()) fail(file, reader.line_number(), "expected 'NPAN'");
-  const long long npan = integer(t[0], reader, "NPAN");
-  if (npan <= 0) fail(file, reader.line_number(), "NPAN must be positive");
+  const std::size_t npan = checked_count(integer(t[0], reader, "NPAN"), 1, reader, "NPAN");
   std::vector<Vec3> vertices;
   std::vector<Face> faces;
   std::vector<double> values;
   const auto wanted = static_cast<std::size_t>(12 * npan);
-  values.reserve(wanted);
+  values.reserve(bounded_reserve(wanted, reader));
   while (values.size() < wanted && reader.next(line)) {
     for_each_token(line, [&](std::string_view token) {
       values.push_back(number(token, reader, "a vertex coordinate"));
     });
   }
-  if (values.size() < wanted)
+  if (values.size() < wanted) {
     fail(file, reader.line_number(),
          "expected " + std::to_string(npan) + " panels of 4 vertices, the file ends after " +
              std::to_string(values.size() / 12) + " panels");
-  for (std::size_t p = 0; p < static_cast<std::size_t>(npan); ++p) {
+  }
+  for (std::size_t p = 0; p < npan; ++p) {
     Face f;
     for (std::size_t k = 0; k < 4; ++k) {
       f.vertex[k] = vertices.size();
@@ -461,9 +458,10 @@ HullMesh read_hst(const std::filesystem::path& file) {
         block = Block::none;
         continue;
       }
-      if (tokens.size() != 4)
+      if (tokens.size() != 4) {
         fail(file, reader.line_number(),
              "expected 'id x y z' in COORDINATES, found '" + std::string(line) + "'");
+      }
       const long long id = integer(tokens[0], reader, "the node id");
       if (!node_index.emplace(id, vertices.size()).second)
         fail(file, reader.line_number(), "node id " + std::to_string(id) + " defined twice");
@@ -478,17 +476,19 @@ HullMesh read_hst(const std::filesystem::path& file) {
       }
       const std::size_t first = panel_type == 1 ? 1 : 0;
       const std::size_t count = tokens.size() - std::min(tokens.size(), first);
-      if (count != 3 && count != 4)
+      if (count != 3 && count != 4) {
         fail(file, reader.line_number(),
              "expected " + std::string(panel_type == 1 ? "'id n1 n2 n3 [n4]'" : "'n1 n2 n3 [n4]'") +
                  " in PANEL TYPE " + std::to_string(panel_type) + ", found '" + std::string(line) + "'");
+      }
       Face f;
       for (std::size_t k = 0; k < count; ++k) {
         const long long id = integer(tokens[first + k], reader, "a node id");
         const auto it = node_index.find(id);
-        if (it == node_index.end())
+        if (it == node_index.end()) {
           fail(file, reader.line_number(),
                "panel refers to node " + std::to_string(id) + ", not in COORDINATES");
+        }
         f.vertex[k] = it->second;
       }
       faces.push_back(f);
@@ -501,9 +501,10 @@ HullMesh read_hst(const std::filesystem::path& file) {
       if (!seen_coordinates) fail(file, reader.line_number(), "PANEL block before COORDINATES");
       block = Block::panels;
       panel_type = tokens.size() >= 3 ? static_cast<int>(integer(tokens[2], reader, "the PANEL TYPE")) : 0;
-      if (panel_type != 0 && panel_type != 1)
+      if (panel_type != 0 && panel_type != 1) {
         fail(file, reader.line_number(),
              "PANEL TYPE " + std::to_string(panel_type) + " is not supported (0 or 1)");
+      }
     } else if (key == "symmetry_body") {
       if (tokens.size() >= 3) symmetric = integer(tokens[2], reader, "SYMMETRY_BODY") == 1;
     } else if (key == "symmetry") {
@@ -536,25 +537,49 @@ HullMesh read_vtk(const std::filesystem::path& file) {
   std::vector<std::vector<long long>> cells;
   std::vector<long long> cell_types;
   std::string dataset;
-  // Reads `count` numbers across lines.
-  auto read_numbers = [&](std::size_t count, std::vector<double>& out, const char* what) {
+  // Reads `count` values across lines, each token converted by `parse` (which fails on a bad one).
+  auto read_values = [&](std::size_t count, auto& out, const char* what, auto&& parse) {
     out.clear();
-    out.reserve(count);
+    out.reserve(bounded_reserve(count, reader));
     while (out.size() < count) {
-      if (!reader.next(line))
+      if (!reader.next(line)) {
         fail(file, reader.line_number(),
              std::string("file ends while reading ") + what + " (" + std::to_string(out.size()) + " of " +
                  std::to_string(count) + " values)");
-      for_each_token(line, [&](std::string_view token) {
-        const auto v = parse_double(token);
-        if (!v)
-          fail(file, reader.line_number(),
-               std::string("expected a number in ") + what + ", found '" + std::string(token) + "'");
-        out.push_back(*v);
-      });
+      }
+      for_each_token(line, [&](std::string_view token) { out.push_back(parse(token)); });
     }
   };
+  // Integers (cell lists, cell types), each in [min, max], exactly `count` of them.
+  auto read_integers = [&](std::size_t count, std::vector<long long>& out, const char* what, long long min,
+                           long long max) {
+    read_values(count, out, what, [&](std::string_view token) {
+      const long long v = integer(token, reader, what);
+      if (v < min || v > max) {
+        fail(file, reader.line_number(),
+             std::string("expected ") + what + " values in [" + std::to_string(min) + ", " +
+                 std::to_string(max) + "], found " + std::to_string(v));
+      }
+      return v;
+    });
+    if (out.size() > count) {
+      fail(file, reader.line_number(),
+           std::string(what) + " holds more values than declared (" + std::to_string(count) + ")");
+    }
+  };
+  // Numbers (point coordinates); non-finite ones are kept and reported only if a cell uses them.
+  auto read_numbers = [&](std::size_t count, std::vector<double>& out, const char* what) {
+    read_values(count, out, what, [&](std::string_view token) {
+      const auto v = parse_double(token);
+      if (!v) {
+        fail(file, reader.line_number(),
+             std::string("expected a number in ") + what + ", found '" + std::string(token) + "'");
+      }
+      return *v;
+    });
+  };
   std::vector<double> values;
+  std::vector<long long> list;
   while (reader.next(line)) {
     const Tokens tokens(line);
     if (tokens.empty()) continue;
@@ -562,12 +587,14 @@ HullMesh read_vtk(const std::filesystem::path& file) {
     if (key == "dataset") {
       if (tokens.size() < 2) fail(file, reader.line_number(), "DATASET needs a type");
       dataset = lower(tokens[1]);
-      if (dataset != "polydata" && dataset != "unstructured_grid")
+      if (dataset != "polydata" && dataset != "unstructured_grid") {
         fail(file, reader.line_number(),
              "DATASET " + std::string(tokens[1]) + " is not supported (POLYDATA, UNSTRUCTURED_GRID)");
+      }
     } else if (key == "points") {
       if (tokens.size() < 2) fail(file, reader.line_number(), "POINTS needs a count");
-      const auto n = static_cast<std::size_t>(integer(tokens[1], reader, "the point count"));
+      const std::size_t n =
+          checked_count(integer(tokens[1], reader, "the point count"), 1, reader, "the POINTS count");
       read_numbers(3 * n, values, "POINTS");
       points.resize(n);
       point_finite.resize(n);
@@ -577,25 +604,39 @@ HullMesh read_vtk(const std::filesystem::path& file) {
       }
     } else if (key == "polygons" || key == "cells") {
       if (tokens.size() < 3) fail(file, reader.line_number(), std::string(tokens[0]) + " needs two counts");
-      const auto n = static_cast<std::size_t>(integer(tokens[1], reader, "the cell count"));
-      const auto size = static_cast<std::size_t>(integer(tokens[2], reader, "the cell list size"));
+      const std::string section(tokens[0]);
+      const std::size_t n = checked_count(integer(tokens[1], reader, "the cell count"), 1, reader,
+                                          "the " + section + " cell count");
+      const std::size_t size = checked_count(
+          integer(tokens[2], reader, "the cell list size"), static_cast<long long>(2 * n), reader,
+          "the " + section + " list size", 5 * kMaxMeshItems);  // ≤ 4 ids + a count per cell
       const int header_line = reader.line_number();
-      read_numbers(size, values, tokens[0] == "CELLS" ? "CELLS" : "POLYGONS");
+      // Entries are vertex counts and point ids: never negative, never beyond the list itself.
+      read_integers(size, list, section.c_str(), 0, 5 * kMaxMeshItems);
       std::size_t pos = 0;
       for (std::size_t c = 0; c < n; ++c) {
-        if (pos >= values.size()) fail(file, header_line, "cell list shorter than its declared cell count");
-        const auto k = static_cast<std::size_t>(values[pos++]);
-        if (pos + k > values.size())
-          fail(file, header_line, "cell " + std::to_string(c + 1) + " runs past the list");
-        std::vector<long long> ids;
-        for (std::size_t j = 0; j < k; ++j) ids.push_back(static_cast<long long>(values[pos++]));
-        cells.push_back(std::move(ids));
+        if (pos >= list.size()) fail(file, header_line, "cell list shorter than its declared cell count");
+        const auto k = static_cast<std::size_t>(list[pos++]);
+        if (k > list.size() - pos) {
+          fail(file, header_line,
+               "cell " + std::to_string(c + 1) + " declares " + std::to_string(k) +
+                   " vertices, which runs past the end of the list");
+        }
+        cells.emplace_back(list.begin() + static_cast<std::ptrdiff_t>(pos),
+                           list.begin() + static_cast<std::ptrdiff_t>(pos + k));
+        pos += k;
+      }
+      if (pos != list.size()) {
+        fail(file, header_line,
+             "the cell list size is " + std::to_string(list.size()) + ", but its " + std::to_string(n) +
+                 " cells use " + std::to_string(pos) + " values");
       }
     } else if (key == "cell_types") {
-      const auto n = static_cast<std::size_t>(
-          integer(tokens.size() > 1 ? tokens[1] : "", reader, "the cell type count"));
-      read_numbers(n, values, "CELL_TYPES");
-      for (double v : values) cell_types.push_back(static_cast<long long>(v));
+      const std::size_t n =
+          checked_count(integer(tokens.size() > 1 ? tokens[1] : "", reader, "the cell type count"), 1, reader,
+                        "the CELL_TYPES count");
+      read_integers(n, list, "CELL_TYPES", 0, 100);
+      cell_types.insert(cell_types.end(), list.begin(), list.end());
     } else if (key == "cell_data" || key == "point_data") {
       break;  // attributes are not needed
     } else if (key == "lines" || key == "vertices" || key == "triangle_strips") {
@@ -605,8 +646,11 @@ HullMesh read_vtk(const std::filesystem::path& file) {
   }
   if (points.empty()) fail(file, reader.line_number(), "no POINTS section");
   if (cells.empty()) fail(file, reader.line_number(), "no POLYGONS or CELLS section");
-  if (dataset == "unstructured_grid" && cell_types.size() != cells.size())
-    fail(file, reader.line_number(), "CELL_TYPES count differs from the CELLS count");
+  if ((dataset == "unstructured_grid" || !cell_types.empty()) && cell_types.size() != cells.size()) {
+    fail(file, reader.line_number(),
+         "expected as many CELL_TYPES as cells (" + std::to_string(cells.size()) + "), found " +
+             std::to_string(cell_types.size()));
+  }
   // Keep only used points.
   std::vector<std::size_t> map(points.size(), kNoVertex);
   std::vector<Vec3> vertices;
@@ -614,26 +658,30 @@ HullMesh read_vtk(const std::filesystem::path& file) {
   for (std::size_t c = 0; c < cells.size(); ++c) {
     if (!cell_types.empty()) {
       const long long type = cell_types[c];
-      if (type != 5 && type != 7 && type != 9)
+      if (type != 5 && type != 7 && type != 9) {
         fail(file, 0,
              "cell " + std::to_string(c + 1) + " has VTK type " + std::to_string(type) +
                  "; only triangles (5), quads (9) and 3-4 sided polygons (7) are hull panels");
+      }
     }
-    if (cells[c].size() != 3 && cells[c].size() != 4)
+    if (cells[c].size() != 3 && cells[c].size() != 4) {
       fail(file, 0,
            "cell " + std::to_string(c + 1) + " has " + std::to_string(cells[c].size()) +
                " vertices (3 or 4 expected)");
+    }
     Face f;
     for (std::size_t k = 0; k < cells[c].size(); ++k) {
       const long long id = cells[c][k];
-      if (id < 0 || static_cast<std::size_t>(id) >= points.size())
+      if (id < 0 || static_cast<std::size_t>(id) >= points.size()) {
         fail(file, 0,
              "cell " + std::to_string(c + 1) + " refers to point " + std::to_string(id) + " of " +
                  std::to_string(points.size()));
+      }
       const auto i = static_cast<std::size_t>(id);
-      if (!point_finite[i])
+      if (!point_finite[i]) {
         fail(file, 0,
              "cell " + std::to_string(c + 1) + " uses point " + std::to_string(id) + ", which is not finite");
+      }
       if (map[i] == kNoVertex) {
         map[i] = vertices.size();
         vertices.push_back(points[i]);
@@ -669,12 +717,13 @@ OffsetsTable read_offsets(const std::filesystem::path& file) {
     }
     header_allowed = false;
     if (columns == 0) columns = tokens.size();
-    if (tokens.size() != columns || (columns != 3 && columns != 4))
+    if (tokens.size() != columns || (columns != 3 && columns != 4)) {
       fail(file, reader.line_number(),
            "expected " +
                std::string(columns == 4 ? "4 values (section, x, y, z)"
                                         : "3 values (x, y, z) or 4 (section, x, y, z)") +
                ", found " + std::to_string(tokens.size()));
+    }
     const std::size_t o = columns == 4 ? 1 : 0;
     Row r{};
     r.x = number(tokens[o], reader, "x");
@@ -683,6 +732,10 @@ OffsetsTable read_offsets(const std::filesystem::path& file) {
     r.key = columns == 4 ? number(tokens[0], reader, "the section id") : r.x;
     r.line = reader.line_number();
     if (r.y < 0.0) fail(file, r.line, "half-breadth must be ≥ 0, found " + std::string(tokens[o + 1]));
+    if (std::max({std::abs(r.x), r.y, std::abs(r.z)}) > kMaxCoordinate) {
+      fail(file, r.line,
+           "expected coordinates of magnitude at most 1e9 (file units), found '" + std::string(line) + "'");
+    }
     rows.push_back(r);
   }
   if (rows.empty()) fail(file, reader.line_number(), "no offsets found");
@@ -698,6 +751,14 @@ OffsetsTable read_offsets(const std::filesystem::path& file) {
   for (auto& [key, station] : by_key) {
     if (station.points.size() < 2)
       fail(file, 0, "station at x = " + std::to_string(station.x) + " has fewer than 2 points");
+    const core::Vec2 first = station.points.front();
+    const bool all_coincide = std::all_of(station.points.begin(), station.points.end(),
+                                          [first](const core::Vec2& q) { return q == first; });
+    if (all_coincide) {
+      fail(file, 0,
+           "station at x = " + std::to_string(station.x) +
+               ": expected a contour of distinct points, found all its points at one place (zero girth)");
+    }
     if (station.points.front().y() > station.points.back().y())
       std::reverse(station.points.begin(), station.points.end());
     table.stations.push_back(std::move(station));

@@ -1,11 +1,14 @@
 #include "hydroflex/io/case_reader.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <map>
 #include <sstream>
+
+#include "hydroflex/core/input_file.hpp"
 
 namespace hydroflex::io {
 
@@ -28,6 +31,53 @@ std::string describe_found(const YAML::Node& node) {
 }
 
 std::string format_number(double value) { return fmt::format("{}", value); }
+
+/// Deepest nesting of mappings and lists accepted in a case file.
+constexpr int kMaxCaseDepth = 64;
+/// Most nodes a case file may hold (aliases count each time they are used).
+constexpr std::size_t kMaxCaseNodes = 1'000'000;
+
+/// yaml-cpp keeps only one of two equal keys when looking up: find every repeated key (and
+/// nesting or alias expansion beyond the limits) so that no value is silently ignored.
+void find_duplicate_keys(const YAML::Node& node, const std::string& path, int depth, std::size_t& visited,
+                         std::vector<core::InputProblem>& problems, const std::string& file) {
+  if (++visited > kMaxCaseNodes) {
+    if (visited == kMaxCaseNodes + 1) {
+      problems.push_back(
+          {file, node.Mark().line + 1, node.Mark().column + 1, path,
+           fmt::format("expected at most {} values (aliases expanded), found more", kMaxCaseNodes)});
+    }
+    return;
+  }
+  if (depth > kMaxCaseDepth) {
+    problems.push_back(
+        {file, node.Mark().line + 1, node.Mark().column + 1, path,
+         fmt::format("expected mappings and lists nested at most {} deep, found deeper", kMaxCaseDepth)});
+    return;
+  }
+  if (node.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
+      const std::string child = path.empty() ? key : path + "." + key;
+      const int line = it->first.Mark().line + 1;
+      const auto [previous, inserted] = first_line.emplace(key, line);
+      if (!inserted) {
+        problems.push_back({file, line, it->first.Mark().column + 1, child,
+                            fmt::format("duplicate key '{}': expected each key once in a mapping, found it "
+                                        "again (first on line {})",
+                                        key, previous->second)});
+      }
+      find_duplicate_keys(it->second, child, depth + 1, visited, problems, file);
+      if (problems.size() > 100) return;
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      find_duplicate_keys(node[i], fmt::format("{}[{}]", path, i), depth + 1, visited, problems, file);
+      if (problems.size() > 100) return;
+    }
+  }
+}
 
 std::string format_bound(double value) {
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
@@ -98,14 +148,10 @@ std::optional<std::string> did_you_mean(std::string_view word, const std::vector
 // ------------------------------------------------------------------------------------- document
 
 CaseDocument CaseDocument::load(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) {
-    throw core::InputError(file.string(), 0, "", "cannot open the case file (missing or unreadable)");
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  // Regular files only, at most 16 MiB (core/input_file.hpp).
+  std::string text = core::read_input_file(file, "case file", core::case_file_limits());
   const auto base = std::filesystem::absolute(file).parent_path();
-  return parse(buffer.str(), file.string(), base);
+  return parse(text, file.string(), base);
 }
 
 CaseDocument CaseDocument::parse(const std::string& text, std::string display_name,
@@ -119,12 +165,19 @@ CaseDocument CaseDocument::parse(const std::string& text, std::string display_na
   } catch (const YAML::ParserException& e) {
     throw core::InputError({core::InputProblem{doc.display_name_, e.mark.line + 1, e.mark.column + 1, "",
                                                "malformed YAML: " + e.msg}});
+  } catch (const YAML::Exception& e) {
+    const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
+    throw core::InputError(doc.display_name_, line, "", "malformed YAML: " + e.msg);
   }
   if (!doc.source_.IsMap()) {
     throw core::InputError(
         doc.display_name_, 1, "",
         "expected a mapping of keys (e.g. 'case: water_entry'), found " + describe_found(doc.source_));
   }
+  std::vector<core::InputProblem> problems;
+  std::size_t visited = 0;
+  find_duplicate_keys(doc.source_, "", 0, visited, problems, doc.display_name_);
+  if (!problems.empty()) throw core::InputError(std::move(problems));
   doc.resolved_ = YAML::Node(YAML::NodeType::Map);
   return doc;
 }
@@ -482,8 +535,16 @@ std::filesystem::path CaseNode::required_file(std::string_view key) {
                         given, path.string()));
     return {};
   }
-  std::ifstream probe(path, std::ios::binary);
-  if (!probe || std::filesystem::is_directory(path, ec)) {
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || status.type() != std::filesystem::file_type::regular) {
+    problem(key,
+            fmt::format("not a regular file: expected a readable file, found '{}' (resolved to {}, {})",
+                        given, path.string(),
+                        status.type() == std::filesystem::file_type::directory ? "a directory"
+                                                                               : "a device, FIFO or socket"));
+    return {};
+  }
+  if (::access(path.c_str(), R_OK) != 0) {
     problem(key, fmt::format("unreadable file: expected a readable file, found '{}' (resolved to {})", given,
                              path.string()));
     return {};

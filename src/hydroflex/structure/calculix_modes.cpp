@@ -1,18 +1,28 @@
 #include "hydroflex/structure/calculix_modes.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <cstdlib>
+#include <cerrno>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <csignal>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <string_view>
+#include <thread>
 #include <unordered_map>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/input_file.hpp"
 
 namespace hydroflex::structure {
 namespace {
@@ -23,16 +33,41 @@ struct FrdRecord {
   std::vector<double> values;
 };
 
+/// A whole field (blanks around it allowed) as an integer / a finite number; nullopt otherwise.
+std::optional<long> parse_long(std::string_view field) {
+  while (!field.empty() && field.front() == ' ') field.remove_prefix(1);
+  while (!field.empty() && (field.back() == ' ' || field.back() == '\r')) field.remove_suffix(1);
+  long value = 0;
+  const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (field.empty() || result.ec != std::errc() || result.ptr != field.data() + field.size())
+    return std::nullopt;
+  return value;
+}
+
+std::optional<double> parse_finite(std::string_view field) {
+  while (!field.empty() && field.front() == ' ') field.remove_prefix(1);
+  while (!field.empty() && (field.back() == ' ' || field.back() == '\r')) field.remove_suffix(1);
+  if (!field.empty() && field.front() == '+') field.remove_prefix(1);
+  double value = 0.0;
+  const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (field.empty() || result.ec != std::errc() || result.ptr != field.data() + field.size() ||
+      !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
 bool parse_frd_record(const std::string& line, std::size_t fields, FrdRecord& record) {
   if (line.size() < 13 + 12 * fields) return false;
-  try {
-    std::size_t used = 0;
-    record.id = std::stol(line.substr(3, 10), &used);
-    record.values.resize(fields);
-    for (std::size_t k = 0; k < fields; ++k)
-      record.values[k] = std::stod(line.substr(13 + 12 * k, 12), &used);
-  } catch (const std::exception&) {
-    return false;
+  const std::string_view text(line);
+  const auto id = parse_long(text.substr(3, 10));
+  if (!id) return false;
+  record.id = *id;
+  record.values.resize(fields);
+  for (std::size_t k = 0; k < fields; ++k) {
+    const auto value = parse_finite(text.substr(13 + 12 * k, 12));
+    if (!value) return false;
+    record.values[k] = *value;
   }
   return true;
 }
@@ -45,6 +80,53 @@ std::vector<std::string> split_whitespace(const std::string& line) {
   return tokens;
 }
 
+constexpr int kExecFailed = 127;
+
+/// Runs `program args...` in `directory` with stdout and stderr to `log`, without a shell (the
+/// paths are arguments, never parsed); kills it after `timeout_s`. Returns its exit status
+/// (kExecFailed when it could not be executed). @throws core::InputError on timeout.
+int run_program(const std::string& program, const std::vector<std::string>& args,
+                const std::filesystem::path& directory, const std::filesystem::path& log, double timeout_s,
+                const std::filesystem::path& deck) {
+  std::vector<std::string> words{program};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const std::string log_text = log.string();
+  const std::string directory_text = directory.string();
+  const pid_t child = ::fork();
+  if (child < 0) throw core::InputError(deck.string(), 0, "", "cannot start CalculiX (fork failed)");
+  if (child == 0) {
+    // Child: only async-signal-safe calls until exec.
+    const int fd = ::open(log_text.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);  // NOLINT(*-vararg)
+    if (fd < 0 || ::chdir(directory_text.c_str()) != 0) ::_exit(kExecFailed);
+    ::dup2(fd, STDOUT_FILENO);
+    ::dup2(fd, STDERR_FILENO);
+    ::close(fd);
+    ::execvp(argv[0], argv.data());
+    ::_exit(kExecFailed);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  int status = 0;
+  while (true) {
+    const pid_t done = ::waitpid(child, &status, WNOHANG);
+    if (done == child) break;
+    if (done < 0 && errno != EINTR) return kExecFailed;
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > timeout_s) {
+      ::kill(child, SIGKILL);
+      ::waitpid(child, &status, 0);
+      throw core::InputError(
+          deck.string(), 0, "",
+          fmt::format("CalculiX ('{}') did not finish within {} s and was stopped (log: {})", program,
+                      timeout_s, log.string()));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
 [[noreturn]] void malformed(const std::filesystem::path& file, int line, const std::string& message) {
   throw core::InputError(file.string(), line, "", "malformed CalculiX .frd file: " + message);
 }
@@ -52,6 +134,8 @@ std::vector<std::string> split_whitespace(const std::string& line) {
 }  // namespace
 
 FeModes read_frd(const std::filesystem::path& frd) {
+  // Regular files only, at most 16 GiB (an .frd is streamed, never held whole).
+  (void)core::check_regular_input_file(frd, "CalculiX result file (.frd)", std::size_t{16} << 30U);
   std::ifstream in(frd);
   if (!in) throw core::InputError(frd.string(), 0, "", "cannot open the CalculiX result file (.frd)");
   FeModes modes;
@@ -74,7 +158,8 @@ FeModes read_frd(const std::filesystem::path& frd) {
         FrdRecord r;
         if (line.rfind(" -1", 0) != 0 || !parse_frd_record(line, 3, r))
           malformed(frd, number, "bad node record");
-        row_of[r.id] = static_cast<Eigen::Index>(coordinates.size());
+        if (!row_of.emplace(r.id, static_cast<Eigen::Index>(coordinates.size())).second)
+          malformed(frd, number, fmt::format("node {} defined twice", r.id));
         modes.node_ids.push_back(r.id);
         coordinates.emplace_back(r.values[0], r.values[1], r.values[2]);
       }
@@ -91,7 +176,10 @@ FeModes read_frd(const std::filesystem::path& frd) {
           malformed(frd, number, "bad element node record");
         const auto tokens = split_whitespace(line);
         for (std::size_t k = 1; k < tokens.size(); ++k) {
-          const auto it = row_of.find(std::stol(tokens[k]));
+          const auto node = parse_long(tokens[k]);
+          if (!node)
+            malformed(frd, number, "expected a node number in an element record, found '" + tokens[k] + "'");
+          const auto it = row_of.find(*node);
           if (it == row_of.end()) malformed(frd, number, "element refers to an unknown node " + tokens[k]);
           modes.elements.back().push_back(it->second);
         }
@@ -104,11 +192,9 @@ FeModes read_frd(const std::filesystem::path& frd) {
       std::erase_if(modes.elements, [](const auto& e) { return e.size() != 3 && e.size() != 4; });
     } else if (line.rfind("  100CL", 0) == 0) {
       const auto tokens = split_whitespace(line);
-      try {
-        pending_frequency = std::stod(tokens.at(2));
-      } catch (const std::exception&) {
-        malformed(frd, number, "bad 100CL header (no frequency value)");
-      }
+      const auto frequency = tokens.size() > 2 ? parse_finite(tokens[2]) : std::nullopt;
+      if (!frequency) malformed(frd, number, "bad 100CL header (no frequency value)");
+      pending_frequency = *frequency;
       if (!next() || line.rfind(" -4", 0) != 0)
         malformed(frd, number, "100CL header not followed by a -4 record");
       const auto name = split_whitespace(line);
@@ -149,8 +235,7 @@ FeModes read_frd(const std::filesystem::path& frd) {
 }
 
 FeModes read_modes_csv(const std::filesystem::path& csv) {
-  std::ifstream in(csv);
-  if (!in) throw core::InputError(csv.string(), 0, "", "cannot open the mode-shape CSV file");
+  std::istringstream in(core::read_input_file(csv, "mode-shape CSV file"));
   std::string line;
   int number = 0;
   auto fail = [&](const std::string& message) { throw core::InputError(csv.string(), number, "", message); };
@@ -173,12 +258,16 @@ FeModes read_modes_csv(const std::filesystem::path& csv) {
     std::vector<double> v;
     std::stringstream ss(line);
     std::string cell;
-    try {
-      while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
-    } catch (const std::exception&) {
-      fail("not a number in '" + line + "'");
+    while (std::getline(ss, cell, ',')) {
+      const auto value = parse_finite(cell);
+      if (!value) fail("expected a finite number in every column, found '" + cell + "' in '" + line + "'");
+      v.push_back(*value);
     }
     if (v.size() != 9) fail(fmt::format("expected 9 columns, found {}", v.size()));
+    // Mode and node numbers are integers: checked before they are converted.
+    for (const std::size_t k : {std::size_t{0}, std::size_t{2}})
+      if (v[k] != std::floor(v[k]) || std::abs(v[k]) > 1e15)
+        fail(fmt::format("expected an integer {} number, found {}", k == 0 ? "mode" : "node", v[k]));
     const auto mode = static_cast<long>(v[0]);
     if (mode != current_mode) {
       if (!shapes.empty() && mode <= current_mode) fail("modes must be in ascending order");
@@ -233,9 +322,7 @@ FeModes run_calculix(const std::filesystem::path& deck, const CalculixOptions& o
   fs::copy_file(deck, work / deck.filename(), fs::copy_options::overwrite_existing);
   fs::remove(work / (job + ".frd"));
   const fs::path log = work / "ccx.log";
-  const std::string command =
-      fmt::format("cd '{}' && '{}' -i '{}' > ccx.log 2>&1", work.string(), options.executable, job);
-  const int status = std::system(command.c_str());
+  const int status = run_program(options.executable, {"-i", job}, work, log, options.timeout_s, deck);
   std::string output;
   {
     std::ifstream in(log);
@@ -261,11 +348,13 @@ FeModes run_calculix(const std::filesystem::path& deck, const CalculixOptions& o
     std::string tail = output.size() > 600 ? output.substr(output.size() - 600) : output;
     throw core::InputError(
         deck.string(), 0, "",
-        fmt::format(
-            "CalculiX ('{}') failed (exit status {}) in {}{}", options.executable, status, work.string(),
-            errors.empty()
-                ? (tail.empty() ? std::string(": no output (is calculix-ccx installed?)") : ":\n" + tail)
-                : ":" + errors));
+        fmt::format("CalculiX ('{}') failed ({}) in {} (log: {}){}", options.executable,
+                    status == kExecFailed ? std::string("could not be started")
+                                          : fmt::format("exit status {}", status),
+                    work.string(), log.string(),
+                    errors.empty() ? (tail.empty() ? std::string(": no output (is calculix-ccx installed?)")
+                                                   : ":\n" + tail)
+                                   : ":" + errors));
   }
   const fs::path frd = work / (job + ".frd");
   if (!fs::exists(frd)) {

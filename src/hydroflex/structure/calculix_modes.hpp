@@ -45,6 +45,8 @@ struct CalculixOptions {
   std::string executable = "ccx";
   /// Where ccx runs (the deck is copied there). Empty: a fresh folder under the system temp dir.
   std::filesystem::path work_directory;
+  /// Wall-clock limit of the ccx run, s: beyond it ccx is killed and the run fails (InputError).
+  double timeout_s = 3600.0;
 };
 
 /// Runs `ccx` on the deck (a copy of it, in the work directory) and reads the .frd it writes.

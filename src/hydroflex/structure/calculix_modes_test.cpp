@@ -96,6 +96,38 @@ TEST(CalculixModes, MalformedFrdNamesFileAndLine) {
   EXPECT_THROW((void)read_frd(fs::path(HYDROFLEX_TEST_BINARY_DIR) / "missing.frd"), core::InputError);
 }
 
+// Regression cases of the reader audit (issue #11): each used to escape as std::invalid_argument /
+// std::out_of_range ("internal error") or to convert a non-integer to an index.
+TEST(CalculixModes, MalformedNumbersAreInputErrors) {
+  std::string bad_element = kSquareFrd;
+  bad_element.replace(bad_element.find(" -2         1         2"), 23, " -2         1       abc");
+  try {
+    (void)read_frd(write_file("bad_element.frd", bad_element));
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected a node number in an element record, found 'abc'"),
+              std::string::npos)
+        << e.what();
+  }
+  std::string huge_node = kSquareFrd;
+  huge_node.replace(huge_node.find(" -2         1         2"), 23, " -2         1 99999999999999999999");
+  EXPECT_THROW((void)read_frd(write_file("huge_node.frd", huge_node)), core::InputError);
+  std::string twice = kSquareFrd;
+  twice.replace(twice.find(" -1         2 1.0"), 14, " -1         1 ");
+  try {
+    (void)read_frd(write_file("twice.frd", twice));
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("node 1 defined twice"), std::string::npos) << e.what();
+  }
+  for (const char* cell : {"1e999", "nan", "2.5", "x"}) {
+    const std::string text =
+        std::string("mode,frequency_hz,node,x,y,z,ux,uy,uz\n") + cell + ",1.5,10,0,0,0,0,0,1\n";
+    EXPECT_THROW((void)read_modes_csv(write_file("bad_cell.csv", text)), core::InputError) << cell;
+  }
+  EXPECT_THROW((void)read_frd("/dev/zero"), core::InputError);
+}
+
 TEST(CalculixModes, ReadsTheDocumentedCsvFormat) {
   const fs::path path = write_file("modes.csv",
                                    "# two nodes, two modes\n"
