@@ -13,12 +13,14 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <new>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "hydroflex/cases/case_kind.hpp"
@@ -42,6 +44,35 @@ void print_input_error(const hydroflex::core::InputError& error) {
   const auto& problems = error.problems();
   std::fprintf(stderr, "hydroflex: %zu input problem(s):\n", problems.size());
   for (const auto& p : problems) std::fprintf(stderr, "  %s\n", p.to_string().c_str());
+}
+
+/// What a filesystem error means for the user: disk full, permission denied, read-only, ... and
+/// the path concerned.
+std::string describe_filesystem_error(const fs::filesystem_error& e) {
+  const int code = e.code().value();
+  std::string what = e.code().message();
+  if (code == ENOSPC) what = "disk full (no space left on the device)";
+  if (code == EDQUOT) what = "disk quota exceeded";
+  if (code == EACCES || code == EPERM) what = "permission denied";
+  if (code == EROFS) what = "read-only file system";
+  if (code == ENOTDIR || code == EEXIST) what = "a file is in the way (not a directory)";
+  std::string text = "cannot create or write '" + e.path1().string() + "': " + what;
+  if (!e.path2().empty()) text += " (with '" + e.path2().string() + "')";
+  return text;
+}
+
+/// Writes a small text file; a failure (disk full, permission) is a filesystem_error naming it.
+void write_text_file(const fs::path& path, const std::string& text) {
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (file == nullptr)
+    throw fs::filesystem_error("open", path, std::error_code(errno, std::generic_category()));
+  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  const int write_errno = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (!written || !closed) {
+    throw fs::filesystem_error("write", path,
+                               std::error_code(written ? errno : write_errno, std::generic_category()));
+  }
 }
 
 /// Run the Python plotter (Debian's /usr/bin/python3 with matplotlib) on a results file.
@@ -97,7 +128,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   bool resume = false;
   run->add_option("case", run_case, "Case file (YAML)")->required();
   run->add_option("-o,--output", run_out, "Output directory (default: out/<case file name>)");
-  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(0, 4096));
   run->add_flag("-q,--quiet", quiet, "Only warnings and errors");
   run->add_flag("-v,--verbose", verbose, "Debug output");
   run->add_flag("--plot", plot_after, "Draw PNG plots of the results afterwards");
@@ -125,7 +156,14 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   mesh->add_option("case", mesh_case, "Case file (YAML) with hull: and condition: blocks")->required();
   mesh->add_option("-o,--output", mesh_out, "Output directory (default: meshes)");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a bad command line (`--threads -3`, an unknown option) is an
+    // input error: CLI11 prints what it expected and found, the exit code is 2.
+    const int cli_status = app.exit(e);
+    return cli_status == 0 ? kExitSuccess : kExitInput;
+  }
 
   try {
     if (fault_injection == "internal") throw std::logic_error("fault injected for testing");
@@ -135,6 +173,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       hydroflex::core::configure_logging(Verbosity::normal);
       auto doc = hydroflex::io::CaseDocument::load(check_case);
       auto prepared = hydroflex::cases::prepare_case(doc);
+      prepared->check_inputs();  // hull files and the checks that need them, as `run` reads them
       std::fputs(doc.resolved_text().c_str(), stdout);
       // The kind's report (stability estimates, warnings) on stderr, before the verdict line.
       for (const auto& line : prepared->check_report()) std::fprintf(stderr, "hydroflex: %s\n", line.c_str());
@@ -169,7 +208,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     const fs::path out_dir =
         run_out.empty() ? fs::path("out") / fs::path(run_case).stem() : fs::path(run_out);
     fs::create_directories(out_dir);
-    { std::ofstream(out_dir / "case.resolved.yaml") << doc.resolved_text(); }
+    write_text_file(out_dir / "case.resolved.yaml", doc.resolved_text());
     if (resume) {
       // No case kind restores its state from results.nc yet (ResultsWriter::resume_from_existing
       // is the library support for it): say so instead of silently starting over.
@@ -195,6 +234,15 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   } catch (const hydroflex::core::NumericalError& e) {
     std::fprintf(stderr, "hydroflex: numerical failure: %s\n", e.what());
     return kExitNumerical;
+  } catch (const fs::filesystem_error& e) {
+    // A path the user gave that cannot be created or written: named as what it is.
+    std::fprintf(stderr, "hydroflex: %s\n", describe_filesystem_error(e).c_str());
+    return kExitInput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "hydroflex: out of memory: this case needs more memory than the machine gives it (reduce "
+                 "the panel count, the free-surface size or the number of stored steps)\n");
+    return kExitInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hydroflex: internal error (please report it): %s\n", e.what());
     return kExitInternal;

@@ -43,6 +43,10 @@ class PreparedRun {
   /// Lines `hydroflex check` prints after validating (to stderr, before "is valid"): estimates
   /// worth knowing before a run, and warnings (lines starting with "warning:"). Cheap: no solve.
   [[nodiscard]] virtual std::vector<std::string> check_report() const { return {}; }
+  /// Reads and validates every file the run reads later (hull files), exactly as `run` does, and
+  /// the checks that need them (draft against the hull); no solve. `hydroflex check` calls it, so
+  /// that a case it calls valid does not fail on its inputs in `run`. Throws core::InputError.
+  virtual void check_inputs() const {}
 };
 
 /// Reads the kind's keys from the document (recording problems, filling defaults in the resolved
@@ -55,6 +59,15 @@ struct CaseKind {
   std::string_view summary;  ///< one line for `hydroflex --help` and docs
   PrepareFunction prepare;
 };
+
+/// Most time steps a run may take unless its block sets `allow_many_steps: true` (10⁹: a
+/// mistyped time step or duration is refused before it hangs; docs/user/case-file.md).
+inline constexpr double kMaxTimeSteps = 1e9;
+
+/// Checks a time-stepping block: `time_step` no larger than `duration` and at most kMaxTimeSteps
+/// steps unless the block's boolean `allow_many_steps` is true (read here). Problems are recorded
+/// at `time_step`. NaN inputs (already reported) are skipped.
+void check_time_steps(io::CaseNode& block, double duration, double time_step);
 
 /// Every case kind, in the order of the table in case_kinds.cpp.
 const std::vector<CaseKind>& case_kinds();

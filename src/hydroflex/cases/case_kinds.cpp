@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,24 @@ const std::vector<CaseKind>& case_kinds() {
        prepare_water_entry},
   };
   return kinds;
+}
+
+void check_time_steps(io::CaseNode& block, double duration, double time_step) {
+  const bool allow_many = block.boolean("allow_many_steps", false);
+  if (!(duration > 0.0) || !(time_step > 0.0)) return;
+  if (time_step > duration) {
+    block.problem("time_step",
+                  fmt::format("expected a time step no larger than the duration ({} s), found {} s", duration,
+                              time_step));
+    return;
+  }
+  const double steps = std::ceil(duration / time_step);
+  if (steps > kMaxTimeSteps && !allow_many) {
+    block.problem("time_step",
+                  fmt::format("expected at most {:.0e} steps (duration / time_step), found {:.3g}; set "
+                              "`allow_many_steps: true` in this block if that is really meant",
+                              kMaxTimeSteps, steps));
+  }
 }
 
 std::unique_ptr<PreparedRun> prepare_case(io::CaseDocument& doc) {

@@ -22,6 +22,8 @@ class HydrostaticsRun final : public PreparedRun {
         water_(water),
         case_text_(std::move(case_text)) {}
 
+  void check_inputs() const override { (void)float_hull(hull_, condition_, water_); }
+
   core::RunSummary run(const RunContext& context) override {
     const FloatingHull floating = float_hull(hull_, condition_, water_);
     io::ResultsWriter writer(context.output_directory,

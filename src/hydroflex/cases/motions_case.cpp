@@ -231,6 +231,15 @@ std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode
       decay.problem("dof", e.problems().front().message);
     }
     spec.initial = decay.required_number("initial", io::NumberRange::any(), "m or rad");
+    // Linear decay from a displacement the body can take: below its radius (translations) or
+    // 0.5 rad (rotations); beyond, the body leaves the water or submerges and the linear model is void.
+    const bool rotation = static_cast<int>(spec.dof) >= 3;
+    const double limit = rotation ? 0.5 : a;
+    if (std::abs(spec.initial) >= limit) {
+      decay.problem("initial", fmt::format("value out of range: expected |initial| < {} {} ({}), found {}",
+                                           limit, rotation ? "rad" : "m",
+                                           rotation ? "a small rotation" : "the body radius", spec.initial));
+    }
     decay.finish();
     in.decay = spec;
   } else if (has_waves) {

@@ -336,7 +336,7 @@ std::unique_ptr<PreparedRun> prepare_radiation(io::CaseDocument& doc, io::CaseNo
   in.beach_strength = common.beach_strength;
   in.allow_unstable_time_step = common.allow_unstable_time_step;
   in.dofs = read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave});
-  in.frequencies = root.number_list("frequencies", io::NumberRange::positive());
+  in.frequencies = root.number_list("frequencies", io::NumberRange::positive(), 1);
   auto output = root.section("output");
   in.snapshot_interval = output.number("snapshot_interval", 0.0, io::NumberRange::non_negative(), "s");
   output.finish();

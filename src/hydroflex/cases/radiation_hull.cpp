@@ -238,6 +238,8 @@ class HullRadiationRun final : public PreparedRun {
     return summary;
   }
 
+  void check_inputs() const override { (void)float_hull(input_.hull, input_.condition, input_.water); }
+
   std::vector<std::string> check_report() const override {
     return {
         "radiation (hull): the free-surface grid and its stability estimate c(alpha, F_h) sqrt(h_x/g) are "
@@ -283,8 +285,11 @@ std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::C
   s.time_step = time.number("time_step", 0.0, io::NumberRange::non_negative(), "s");
   s.duration = time.number("duration", 0.0, io::NumberRange::non_negative(), "s");
   in.allow_unstable_time_step = time.boolean("allow_unstable_time_step", false);
+  // 0 means "from the stability estimate": only explicit values are checked here.
+  check_time_steps(time, s.duration > 0.0 ? s.duration : std::nan(""),
+                   s.time_step > 0.0 ? s.time_step : std::nan(""));
   time.finish();
-  in.frequencies = root.number_list("frequencies", io::NumberRange::positive());
+  in.frequencies = root.number_list("frequencies", io::NumberRange::positive(), 1);
   for (const char* key : {"mesh", "sections"}) root.accept(key);  // `hydroflex mesh` blocks
   if (!doc.ok()) return nullptr;
   return std::make_unique<HullRadiationRun>(std::move(in));

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "hydroflex/cases/case_kind.hpp"
+
 namespace hydroflex::cases {
 
 RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind) {
@@ -57,6 +59,7 @@ RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind) {
   in.time_step = time.optional_number("time_step", io::NumberRange::positive(), "s");
   in.duration = time.optional_number("duration", io::NumberRange::positive(), "s");
   in.allow_unstable_time_step = time.boolean("allow_unstable_time_step", false);
+  check_time_steps(time, in.duration.value_or(std::nan("")), in.time_step.value_or(std::nan("")));
   time.finish();
   return in;
 }

@@ -4,12 +4,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <utility>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/input_file.hpp"
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/slamming/slamming_section.hpp"
@@ -27,9 +27,11 @@ using slamming::MotionType;
 /// the file and line.
 bool read_two_columns(const std::filesystem::path& path, std::vector<double>& a, std::vector<double>& b,
                       std::string& problem, bool increasing_first_column = true) {
-  std::ifstream in(path);
-  if (!in) {
-    problem = fmt::format("cannot read {}", path.string());
+  std::istringstream in;
+  try {
+    in.str(core::read_input_file(path, "table file"));  // regular files only, size-limited
+  } catch (const core::InputError& e) {
+    problem = e.problems().front().to_string();
     return false;
   }
   std::string line;
@@ -394,6 +396,7 @@ void read_motion(io::CaseNode motion, WaterEntryInput& input) {
   }
   const double default_step = std::isfinite(m.duration) && m.duration > 0.0 ? m.duration / 2000.0 : 1e-4;
   m.time_step = motion.number("time_step", default_step, io::NumberRange::positive(), "s");
+  check_time_steps(motion, m.duration, m.time_step);
   motion.finish();
 }
 

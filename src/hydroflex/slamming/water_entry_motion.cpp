@@ -106,6 +106,30 @@ void check_finite(const SectionState& s, double t) {
   }
 }
 
+/// Mechanical energy per unit mass of the falling body, J/kg (h positive downwards).
+double free_fall_energy(const SectionState& s, double gravity) {
+  return 0.5 * s.velocity * s.velocity - gravity * s.penetration;
+}
+
+/// Out of the water the body can have at most the energy it had at t = 0: the water's impact
+/// loads only take energy and the buoyancy returns what it stored. More means the integration has
+/// created energy (a body thrown above its drop height): a numerical failure, with its state.
+void check_free_fall_energy(const SectionState& s, double initial_energy, double t, std::size_t step,
+                            const WaterEntryMotion& motion) {
+  if (s.penetration >= 0.0) return;
+  const double energy = free_fall_energy(s, motion.gravity);
+  const double scale = std::max(std::abs(initial_energy), 0.5 * motion.velocity * motion.velocity);
+  if (energy > initial_energy + 1e-6 * scale + 1e-12) {
+    throw core::NumericalError(fmt::format(
+        "water entry (slamming, free fall): at t = {} s (step {}) the body is {:.4g} m above the water "
+        "moving at {:.4g} m/s, with {:.4g} J/kg of energy against {:.4g} J/kg at the start: it was thrown "
+        "above its drop height, which the water cannot do. The time step ({} s) is too large for a body "
+        "of {} kg/m; reduce motion.time_step",
+        t, step, -s.penetration, -s.velocity, energy, initial_energy, motion.time_step,
+        motion.mass_per_length));
+  }
+}
+
 }  // namespace
 
 std::size_t run_water_entry(SlammingSection& section, const WaterEntryMotion& motion,
@@ -157,6 +181,7 @@ std::size_t run_water_entry(SlammingSection& section, const WaterEntryMotion& mo
   section.compute(state, loads);
   section.commit(state);
   record({0.0, state, &loads});
+  const double initial_energy = free_fall_energy(state, motion.gravity);
   for (std::size_t step = 1; step <= num_steps; ++step) {
     const double t = std::min(static_cast<double>(step) * motion.time_step, motion.duration);
     if (motion.type == MotionType::free_fall) {
@@ -175,6 +200,7 @@ std::size_t run_water_entry(SlammingSection& section, const WaterEntryMotion& mo
       state = kinematic_state(t);
     }
     check_finite(state, t);
+    if (motion.type == MotionType::free_fall) check_free_fall_energy(state, initial_energy, t, step, motion);
     section.compute(state, loads);
     section.commit(state);
     record({t, state, &loads});
