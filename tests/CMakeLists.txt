@@ -2,6 +2,10 @@
 hydroflex_add_test(cli_test LABELS integration cli)
 target_compile_definitions(cli_test PRIVATE HYDROFLEX_CLI="$<TARGET_FILE:hydroflex_cli>")
 add_dependencies(cli_test hydroflex_cli)
+# The bad-input catalogue: malformed case and hull files through the CLI (exit code + message).
+hydroflex_add_test(bad_inputs_test LABELS integration cli)
+target_compile_definitions(bad_inputs_test PRIVATE HYDROFLEX_CLI="$<TARGET_FILE:hydroflex_cli>")
+add_dependencies(bad_inputs_test hydroflex_cli)
 
 add_test(NAME python_post COMMAND ${HYDROFLEX_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
 set_tests_properties(python_post PROPERTIES LABELS "integration;python" TIMEOUT 300

@@ -9,24 +9,14 @@
 #include <iterator>
 #include <string>
 
+#include "cli_runner.hpp"
+
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using hydroflex::testing::CommandResult;
 
 CommandResult run_cli(const std::string& arguments) {
-  const std::string command = std::string(HYDROFLEX_CLI) + " " + arguments + " 2>&1";
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr)
-    result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return hydroflex::testing::run_command(std::string(HYDROFLEX_CLI) + " " + arguments);
 }
 
 std::filesystem::path write_case(const std::string& name, const std::string& text) {
