@@ -12,6 +12,7 @@
 #include "hydroflex/cases/case_kind.hpp"
 #include "hydroflex/cases/mesh_export.hpp"
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/shared_data_skip.hpp"
 
 namespace hydroflex::cases {
 namespace {
@@ -161,6 +162,7 @@ TEST(HydrostaticsCase, AnalyticWigleyHull) {
 }
 
 TEST(HydrostaticsCase, Issc6750TeuExampleFloatsAtItsMass) {
+  HYDROFLEX_SKIP_WITHOUT_SHARED_FILE("hulls/issc2021_6750teu/surface_mesh_mode_scale.hst");
   auto doc = io::CaseDocument::load(fs::path(HYDROFLEX_SOURCE_DIR) / "examples/hydrostatics_6750teu.yaml");
   const std::string json = run_document(doc, "example_6750teu");
   EXPECT_NE(json.find("\"converged\": true"), std::string::npos) << json;

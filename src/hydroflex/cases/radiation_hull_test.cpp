@@ -12,6 +12,7 @@
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/number_table.hpp"
+#include "hydroflex/core/shared_data_skip.hpp"
 #include "hydroflex/geometry/hydrostatics.hpp"
 #include "hydroflex/rankine/motion_solver.hpp"
 #include "hydroflex/rankine/rigid_modes.hpp"
@@ -74,6 +75,7 @@ double table_value(const core::NumberTable& table, double ka, std::size_t column
 // surge local flow ∂N1/∂z more coarsely than the built-in body's polar grid (which meets 3 %,
 // radiation_solver_test; docs/validation.md).
 TEST(HullRadiation, FloatingSphereThroughTheShipPathMatchesHulme) {
+  HYDROFLEX_SKIP_WITHOUT_SHARED_FILE("validation/hulme1982_hemisphere_heave.csv");
   HullRadiationSettings settings;
   settings.hull.num_stations = 40;
   settings.hull.num_girth = 16;

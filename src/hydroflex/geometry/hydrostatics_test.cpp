@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/shared_data_skip.hpp"
 #include "hydroflex/geometry/gauss_legendre.hpp"
 #include "hydroflex/geometry/mesh_readers.hpp"
 #include "hydroflex/geometry/wetted_surface.hpp"
@@ -170,6 +171,7 @@ TEST(Hydrostatics, JourneeWigleyVolumesMatchReferences) {
 }
 
 TEST(Hydrostatics, S175FromOffsetsMatchesPublishedHydrostatics) {
+  HYDROFLEX_SKIP_WITHOUT_SHARED_FILE("validation/s175_offsets_shipx.csv");
   // Offsets: x positive aft from midship, z above base; flip x so that the bow points to +x.
   const HullMesh hull =
       mesh_from_offsets(read_offsets(kShared / "validation/s175_offsets_shipx.csv")).flipped_x();
@@ -193,6 +195,7 @@ TEST(Hydrostatics, S175FromOffsetsMatchesPublishedHydrostatics) {
 }
 
 TEST(Hydrostatics, Issc6750TeuMeshVolumeAndLcb) {
+  HYDROFLEX_SKIP_WITHOUT_SHARED_FILE("hulls/issc2021_6750teu/surface_mesh_model_scale.vtk");
   // references.md §2.6: ∇ 0.3110 m³, LCB 2.127 m from AP, integrated from this mesh (half hull,
   // z = 0 at the waterline, x from AP). The values are quoted to 4 digits: ±5e-5 m³, ±5e-4 m.
   for (const char* name : {"surface_mesh_mode_scale.hst", "surface_mesh_model_scale.vtk"}) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/shared_data_skip.hpp"
 #include "hydroflex/geometry/hydrostatics.hpp"
 
 namespace hydroflex::geometry {
@@ -116,6 +117,7 @@ TEST(MeshReaders, GdfHalfHullWithTriangleAsRepeatedVertex) {
 }
 
 TEST(MeshReaders, HstAndVtkOfTheIssc6750Teu) {
+  HYDROFLEX_SKIP_WITHOUT_SHARED_FILE("hulls/issc2021_6750teu/surface_mesh_mode_scale.hst");
   const HullMesh hst = read_hst(kShared / "hulls/issc2021_6750teu/surface_mesh_mode_scale.hst");
   EXPECT_EQ(hst.num_panels(), 7410U);                   // NUMPANEL/NUMFPONT: panels 1–7410
   EXPECT_EQ(hst.num_vertices(), 7643U);                 // references.md §2.6: 7 643 nodes

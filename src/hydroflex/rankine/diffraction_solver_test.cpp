@@ -16,6 +16,7 @@
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/number_table.hpp"
+#include "hydroflex/core/shared_data_skip.hpp"
 #include "hydroflex/rankine/hemisphere_radiation.hpp"
 
 namespace hydroflex::rankine {
@@ -100,6 +101,7 @@ TEST_F(HemisphereDiffraction, HaskindRelationWithOwnRadiationDamping) {
 }
 
 TEST_F(HemisphereDiffraction, ExcitingForceMatchesHaskindFromHulme) {
+  HYDROFLEX_SKIP_WITHOUT_SHARED_FILE("validation/hulme1982_hemisphere_heave.csv");
   // |X| = √(2ρg²B33/(ωk)) (heave), √(4ρg²B11/(ωk)) (surge) with Hulme's λ = B/(ρVω). The issue's
   // 3 % (|X| ∝ √B, so this is 6 % on B — the radiation test holds B to 2 %, here it is the
   // independent diffraction solve that is checked). Measured: heave max 0.6 %, surge max 0.2 %.

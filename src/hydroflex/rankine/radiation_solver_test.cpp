@@ -12,6 +12,7 @@
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/number_table.hpp"
+#include "hydroflex/core/shared_data_skip.hpp"
 #include "hydroflex/rankine/hemisphere_mesh.hpp"
 #include "hydroflex/rankine/hemisphere_radiation.hpp"
 
@@ -71,6 +72,7 @@ TEST_F(HemisphereRadiation, InfiniteFrequencyAddedMassMatchesLocalProblemValues)
 }
 
 TEST_F(HemisphereRadiation, HeaveMatchesHulme1982) {
+  HYDROFLEX_SKIP_WITHOUT_SHARED_FILE("validation/hulme1982_hemisphere_heave.csv");
   const auto rows =
       read_csv(std::string(HYDROFLEX_SHARED_DIR) + "/validation/hulme1982_hemisphere_heave.csv");
   double worst_mu = 0.0, worst_lambda = 0.0;
@@ -98,6 +100,7 @@ TEST_F(HemisphereRadiation, HeaveMatchesHulme1982) {
 }
 
 TEST_F(HemisphereRadiation, SurgeMatchesHulmeTableWithin3Percent) {
+  HYDROFLEX_SKIP_WITHOUT_SHARED_FILE("validation/hulme1982_hemisphere_surge_partial.csv");
   const auto rows =
       read_csv(std::string(HYDROFLEX_SHARED_DIR) + "/validation/hulme1982_hemisphere_surge_partial.csv");
   double worst_mu = 0.0;
@@ -128,6 +131,7 @@ TEST_F(HemisphereRadiation, SurgeMatchesHulmeTableWithin3Percent) {
 }
 
 TEST_F(HemisphereRadiation, SurgeMatchesWamitWithin3Percent) {
+  HYDROFLEX_SKIP_WITHOUT_SHARED_FILE("validation/wamit_hemisphere_R5_depth50.csv");
   // WAMIT R = 5 m in h/R = 10: compared at the same kR (deep enough for kR ≥ 0.3: tanh(kh) > 0.995).
   const auto rows =
       read_csv(std::string(HYDROFLEX_SHARED_DIR) + "/validation/wamit_hemisphere_R5_depth50.csv");

@@ -10,6 +10,7 @@
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/number_table.hpp"
+#include "hydroflex/core/shared_data_skip.hpp"
 #include "hydroflex/structure/benchmark_beams.hpp"
 #include "hydroflex/structure/dry_modes.hpp"
 
@@ -58,6 +59,7 @@ double elastic_frequency(const DryModes& modes, std::size_t elastic_index) {
 }
 
 TEST(TimoshenkoBeam, FreeFreeEulerBernoulliBetaLWithin0p1PercentAt40Elements) {
+  HYDROFLEX_SKIP_WITHOUT_SHARED_FILE("validation/beam_free_free_euler_bernoulli.csv");
   const double m = 100.0, ei = 1.0e6, length = 10.0;
   const auto rows = read_csv(HYDROFLEX_SHARED_DIR "/validation/beam_free_free_euler_bernoulli.csv");
   ASSERT_GE(rows.size(), 3U);
@@ -100,6 +102,7 @@ TEST(TimoshenkoBeam, FreeFreeEulerBernoulliConvergesAtFourthOrder) {
 }
 
 TEST(TimoshenkoBeam, FreeFreeTimoshenkoMatchesTransferMatrixTableWithin0p5Percent) {
+  HYDROFLEX_SKIP_WITHOUT_SHARED_FILE("validation/beam_free_free_timoshenko.csv");
   const auto rows = read_csv(HYDROFLEX_SHARED_DIR "/validation/beam_free_free_timoshenko.csv");
   ASSERT_GE(rows.size(), 5U);
   for (const auto& row : rows) {
