@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 DEMO_CASE ?= validation/wedge_drop_30deg_0p5m/case.yaml
 DEMO_OUT ?= out/demo
 
-.PHONY: deps demo test test-fast test-sanitize validation bench format lint clean
+.PHONY: deps demo test test-fast test-sanitize validation bench fuzz format lint clean
 
 deps:
 	@scripts/install-deps
@@ -46,6 +46,12 @@ bench: deps
 	@test -f build/release/CMakeCache.txt || cmake --preset release
 	cmake --build build/release --target benchmarks -j $(JOBS)
 	@for b in $$(find build/release -type f -name '*_benchmark' -perm -u+x | sort); do echo "== $$b"; $$b --benchmark_min_time=0.2 || exit 1; done
+
+# libFuzzer targets of the readers (clang, ASan/UBSan), FUZZ_SECONDS each (default 600):
+# scripts/run-fuzz, results in build/fuzz/summary.txt. Not part of `make test`.
+FUZZ_SECONDS ?= 600
+fuzz: deps
+	FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) scripts/run-fuzz
 
 format:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

@@ -5,6 +5,14 @@
 
 # Module dependencies (no cycles; a module may use only the ones listed for it).
 set(HYDROFLEX_MODULES core geometry waves rankine slamming structure coupling io cases)
+if(HYDROFLEX_FUZZ)
+  # The fuzz build compiles only the modules of the readers (a clang build of all is expensive).
+  set(HYDROFLEX_MODULES core geometry structure io)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "hydroflex: HYDROFLEX_FUZZ needs clang (use the `fuzz` preset)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 set(HYDROFLEX_DEPENDS_core "")
 set(HYDROFLEX_DEPENDS_geometry core)
 set(HYDROFLEX_DEPENDS_waves core)

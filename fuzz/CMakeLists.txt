@@ -1,0 +1,26 @@
+# libFuzzer targets of the readers (issue #11): the case reader, every hull format, CSV number
+# tables and CalculiX results. Built only by the `fuzz` preset (clang; -DHYDROFLEX_FUZZ=ON), which
+# compiles just the modules the readers need (core, geometry, structure, io); run with `make fuzz`
+# (FUZZ_SECONDS per target, default 600) — see docs/validation.md, "Robustness".
+set(HYDROFLEX_FUZZ_TARGETS case_reader stl gdf hst vtk offsets number_table frd modes_csv)
+foreach(target ${HYDROFLEX_FUZZ_TARGETS})
+  if(target STREQUAL "case_reader")
+    set(_source fuzz_case_reader.cpp)
+    set(_libs hydroflex_io)
+  elseif(target STREQUAL "number_table")
+    set(_source fuzz_number_table.cpp)
+    set(_libs hydroflex_core)
+  elseif(target STREQUAL "frd" OR target STREQUAL "modes_csv")
+    set(_source fuzz_calculix.cpp)
+    set(_libs hydroflex_structure)
+  else()
+    set(_source fuzz_hull_reader.cpp)
+    set(_libs hydroflex_geometry)
+  endif()
+  add_executable(fuzz_${target} ${_source} fuzz_file.hpp)
+  target_compile_definitions(fuzz_${target} PRIVATE HYDROFLEX_FUZZ_FORMAT="${target}")
+  target_link_libraries(fuzz_${target} PRIVATE ${_libs} hydroflex_warnings)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
+list(TRANSFORM HYDROFLEX_FUZZ_TARGETS PREPEND fuzz_ OUTPUT_VARIABLE _all)
+add_custom_target(fuzz_targets DEPENDS ${_all})
