@@ -608,7 +608,7 @@ HullMesh read_vtk(const std::filesystem::path& file) {
       const std::size_t n = checked_count(integer(tokens[1], reader, "the cell count"), 1, reader,
                                           "the " + section + " cell count");
       const std::size_t size = checked_count(
-          integer(tokens[2], reader, "the cell list size"), static_cast<long long>(2 * n), reader,
+          integer(tokens[2], reader, "the cell list size"), 2 * static_cast<long long>(n), reader,
           "the " + section + " list size", 5 * kMaxMeshItems);  // ≤ 4 ids + a count per cell
       const int header_line = reader.line_number();
       // Entries are vertex counts and point ids: never negative, never beyond the list itself.
