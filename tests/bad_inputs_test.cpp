@@ -259,6 +259,10 @@ std::vector<BadInput> catalogue() {
        "expected 500 panels of 4 vertices, the file ends after 6");
   hull("gdf_fewer_panels_than_npan", "hull.gdf", box_gdf("7"), "the file ends after 6 panels");
   hull("gdf_ends_before_isx", "hull.gdf", "box\n1.0 9.81\n", "file ends before the ISX ISY line");
+  // Found by fuzz_gdf: a coordinate of −5.5·10²² overflowed the vertex-merging grid (UBSan).
+  hull("gdf_coordinate_beyond_limit_before_merging", "hull.gdf",
+       std::string(box_gdf()).replace(box_gdf().rfind("2.000000"), 8, "-55555555555555555555550.5"),
+       "magnitude at most 1e9");
   hull("gdf_ulen_not_a_number", "hull.gdf", "box\nx 9.81\n0 0\n1\n", "expected a number for ULEN");
   {
     std::string word = box_gdf();

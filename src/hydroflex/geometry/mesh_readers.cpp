@@ -164,6 +164,19 @@ std::size_t bounded_reserve(std::size_t count, const LineReader& reader) {
   return std::min(count, reader.bytes_left() / 2 + 1);
 }
 
+/// Every coordinate finite and of magnitude ≤ kMaxCoordinate: checked before any geometry (vertex
+/// merging quantises coordinates to integers) is computed from them.
+void check_coordinates(const std::vector<Vec3>& vertices, const std::filesystem::path& file) {
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const Vec3& p = vertices[i];
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      fail(file, 0,
+           "expected vertex coordinates of magnitude at most 1e9 (file units), found (" +
+               std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")");
+    }
+  }
+}
+
 /// Orient the faces (normals into the hull). A file whose panels are all reversed simply uses the
 /// outward convention (STL, GDF, HydroStar); a warning is given only when some panels disagreed
 /// with their neighbours.
@@ -174,14 +187,8 @@ HullMesh finish_mesh(const HullMesh& mesh, const std::filesystem::path& file) {
          "expected at most " + std::to_string(kMaxMeshItems) + " panels, found " +
              std::to_string(mesh.num_panels()));
   }
-  for (std::size_t i = 0; i < mesh.num_vertices(); ++i) {
-    const Vec3& p = mesh.vertices()[i];
-    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > kMaxCoordinate) {
-      fail(file, 0,
-           "expected vertex coordinates of magnitude at most 1e9 (file units), found (" +
-               std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")");
-    }
-  }
+  check_coordinates(mesh.vertices(), file);
+
   std::size_t flipped = 0;
   HullMesh oriented = mesh.oriented(&flipped);
   if (flipped > 0 && flipped < mesh.num_panels()) {
@@ -413,6 +420,7 @@ HullMesh read_gdf(const std::filesystem::path& file) {
     faces.push_back(f);
   }
   (void)ulen;
+  check_coordinates(vertices, file);
   HullMesh mesh(std::move(vertices), std::move(faces), isy == 1 ? Symmetry::port_starboard : Symmetry::none,
                 file.filename().string());
   // GDF triangles repeat a vertex: merging collapses them to triangles.
