@@ -258,6 +258,8 @@ class HullRadiationRun final : public PreparedRun {
     return summary;
   }
 
+  void check_inputs() const override { (void)float_hull(input_.hull, input_.condition, input_.water); }
+
   std::vector<std::string> check_report() const override {
     return {
         "radiation (hull): the free-surface grid and its stability estimate c(alpha, F_h) sqrt(h_x/g) are "
@@ -319,6 +321,9 @@ HullRankineInput read_hull_rankine_input(io::CaseDocument& doc, io::CaseNode& ro
   s.time_step = time.number("time_step", 0.0, io::NumberRange::non_negative(), "s");
   s.duration = time.number("duration", 0.0, io::NumberRange::non_negative(), "s");
   in.allow_unstable_time_step = time.boolean("allow_unstable_time_step", false);
+  // 0 means "from the stability estimate": only explicit values are checked here.
+  check_time_steps(time, s.duration > 0.0 ? s.duration : std::nan(""),
+                   s.time_step > 0.0 ? s.time_step : std::nan(""));
   time.finish();
   for (const char* key : {"mesh", "sections"}) root.accept(key);  // `hydroflex mesh` blocks
   return in;
@@ -342,7 +347,7 @@ std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::C
   in.rankine = read_hull_rankine_input(doc, root);
   in.dofs =
       read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave, rankine::RigidDof::pitch});
-  in.frequencies = root.number_list("frequencies", io::NumberRange::positive());
+  in.frequencies = root.number_list("frequencies", io::NumberRange::positive(), 1);
   if (!doc.ok()) return nullptr;
   in.case_text = doc.resolved_text();  // after every key is read: the resolved case, defaults included
   return std::make_unique<HullRadiationRun>(std::move(in));

@@ -13,6 +13,7 @@
 #include "hydroflex/cases/sphere_hull_fixture.hpp"
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/number_table.hpp"
+#include "hydroflex/core/shared_data_skip.hpp"
 #include "hydroflex/geometry/hydrostatics.hpp"
 #include "hydroflex/rankine/motion_solver.hpp"
 #include "hydroflex/rankine/rigid_modes.hpp"
@@ -41,6 +42,7 @@ double table_value(const core::NumberTable& table, double ka, std::size_t column
 // surge local flow ∂N1/∂z more coarsely than the built-in body's polar grid (which meets 3 %,
 // radiation_solver_test; docs/validation.md).
 TEST(HullRadiation, FloatingSphereThroughTheShipPathMatchesHulme) {
+  HYDROFLEX_SKIP_WITHOUT_SHARED_FILE("validation/hulme1982_hemisphere_heave.csv");
   const HullRadiationSettings settings = sphere_ship_path_settings();
   auto setup = hull_radiation_setup(sphere_hull(48, 64), settings);
   std::printf("sphere via the hull path: %zu body + %zu free-surface panels (half), L = %.4f m, dt %.4f s\n",

@@ -17,6 +17,8 @@
 
 #include "hydroflex/core/error.hpp"
 
+#include "hydroflex/cases/case_kind.hpp"
+
 namespace hydroflex::cases {
 
 RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind, bool uses_duration) {
@@ -74,6 +76,7 @@ RankineCaseInput read_rankine_case_input(io::CaseNode& root, const char* kind, b
                                                                   io::NumberRange::positive(), "s"))
                               : time.optional_number("duration", io::NumberRange::positive(), "s");
   in.allow_unstable_time_step = time.boolean("allow_unstable_time_step", false);
+  check_time_steps(time, in.duration.value_or(std::nan("")), in.time_step.value_or(std::nan("")));
   time.finish();
   return in;
 }
