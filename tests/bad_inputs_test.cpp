@@ -477,7 +477,7 @@ std::vector<BadInput> catalogue() {
                {{"case.yaml", kWedge}, {"blocker", "a file, not a folder"}},
                "run {dir}/case.yaml -o {dir}/blocker/out",
                2,
-               "cannot create or write"});
+               "cannot create the output directory"});
   return c;
 }
 

@@ -182,6 +182,10 @@ class HullDiffractionRun final : public PreparedRun {
     return summary;
   }
 
+  void check_inputs() const override {
+    (void)float_hull(input_.rankine.hull, input_.rankine.condition, input_.rankine.water);
+  }
+
  private:
   HullDiffractionInput input_;
 };
@@ -383,10 +387,10 @@ class HullMotionsRun final : public PreparedRun {
     } catch (const core::InputError& e) {
       throw_on_case_keys(e, input_.case_file);
     }
-    io::ResultsWriter writer(context.output_directory,
-                             {"motions", input_.case_file, input_.case_text,
-                              input_.decay ? "motions: free decay of a hull" : "motions: hull in regular waves",
-                              input_files()});
+    io::ResultsWriter writer(
+        context.output_directory,
+        {"motions", input_.case_file, input_.case_text,
+         input_.decay ? "motions: free decay of a hull" : "motions: hull in regular waves", input_files()});
     const std::vector<double> omega(result.frequencies.data(),
                                     result.frequencies.data() + result.frequencies.size());
     if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
@@ -447,6 +451,11 @@ class HullMotionsRun final : public PreparedRun {
     writer.finish(summary);
     summary.notes.push_back("results: " + writer.path().string());
     return summary;
+  }
+
+  void check_inputs() const override {
+    (void)float_hull(input_.rankine.hull, input_.rankine.condition, input_.rankine.water);
+    if (input_.mass_distribution) (void)geometry::read_mass_distribution(*input_.mass_distribution);
   }
 
  private:
@@ -663,7 +672,8 @@ std::unique_ptr<PreparedRun> prepare_hull_motions(io::CaseDocument& doc, io::Cas
   const bool has_decay = root.has("decay"), has_waves = root.has("waves");
   if (has_decay && has_waves) root.problem("decay", "expected either `decay` or `waves`, found both");
   if (has_decay) {
-    in.decay = read_decay(root, in.dofs);
+    // The draft is known only once the hull is read: the condition's, when given, bounds a heave decay.
+    in.decay = read_decay(root, in.dofs, in.rankine.condition.draft.value_or(1e300), "the draft");
   } else {
     if (in.rankine.settings.duration > 0.0) {
       root.problem("time",

@@ -119,7 +119,8 @@ core::RunSummary export_rankine_meshes(io::CaseDocument& doc, io::CaseNode root,
     summary.notes.push_back(fmt::format("waterline length {:.6g} m; free-surface stability estimate {:.4g} s",
                                         flow.setup.waterline_length, flow.setup.estimated_stable_time_step));
   } else {
-    const RankineCaseInput input = read_rankine_case_input(root, kind.c_str());
+    const RankineCaseInput input =
+        read_rankine_case_input(root, kind.c_str(), kind == "radiation" || root.has("decay"));
     doc.throw_if_problems();
     const RankineCaseSetup setup = make_rankine_setup(input);
     fs::create_directories(out_dir);

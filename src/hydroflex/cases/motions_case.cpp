@@ -246,44 +246,12 @@ std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode
   in.radii = read_vector(mass, "radii_of_gyration", Vec3(r_horizontal, r_horizontal, r_vertical),
                          io::NumberRange::non_negative());
   mass.finish();
-  auto springs = root.section("springs");
-  for (const auto dof : {rankine::RigidDof::surge, rankine::RigidDof::sway, rankine::RigidDof::heave,
-                         rankine::RigidDof::roll, rankine::RigidDof::pitch, rankine::RigidDof::yaw}) {
-    const std::string name(rankine::dof_name(dof));
-    if (springs.has(name)) {
-      const bool rotation = static_cast<int>(dof) >= 3;
-      in.springs.emplace_back(
-          dof, springs.number(name, 0.0, io::NumberRange::non_negative(), rotation ? "N m/rad" : "N/m"));
-    }
-  }
-  springs.finish();
+  in.springs = read_springs(root);
   const bool has_decay = root.has("decay"), has_waves = root.has("waves");
   if (has_decay && has_waves) root.problem("decay", "expected either `decay` or `waves`, found both");
   if (!has_decay && !has_waves) root.problem("waves", "expected `decay: {dof, initial}` or `waves: {...}`");
   if (has_decay) {
-    auto decay = root.section("decay");
-    rankine::DecaySpec spec;
-    const std::string dof = decay.required_text("dof");
-    try {
-      spec.dof = rankine::dof_from_name(dof);
-      bool listed = false;
-      for (const auto d : in.dofs) listed = listed || d == spec.dof;
-      if (!listed) decay.problem("dof", fmt::format("expected one of the listed `dofs`, found {}", dof));
-    } catch (const core::InputError& e) {
-      decay.problem("dof", e.problems().front().message);
-    }
-    spec.initial = decay.required_number("initial", io::NumberRange::any(), "m or rad");
-    // Linear decay from a displacement the body can take: below its radius (translations) or
-    // 0.5 rad (rotations); beyond, the body leaves the water or submerges and the linear model is void.
-    const bool rotation = static_cast<int>(spec.dof) >= 3;
-    const double limit = rotation ? 0.5 : a;
-    if (std::abs(spec.initial) >= limit) {
-      decay.problem("initial", fmt::format("value out of range: expected |initial| < {} {} ({}), found {}",
-                                           limit, rotation ? "rad" : "m",
-                                           rotation ? "a small rotation" : "the body radius", spec.initial));
-    }
-    decay.finish();
-    in.decay = spec;
+    in.decay = read_decay(root, in.dofs, a, "the body radius");
   } else if (has_waves) {
     if (in.rankine.duration) {
       root.problem("time",

@@ -258,7 +258,9 @@ class HullRadiationRun final : public PreparedRun {
     return summary;
   }
 
-  void check_inputs() const override { (void)float_hull(input_.hull, input_.condition, input_.water); }
+  void check_inputs() const override {
+    (void)float_hull(input_.rankine.hull, input_.rankine.condition, input_.rankine.water);
+  }
 
   std::vector<std::string> check_report() const override {
     return {

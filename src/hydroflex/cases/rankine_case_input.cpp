@@ -13,11 +13,9 @@
 #include <regex>
 #include <system_error>
 
-#include "hydroflex/core/number_table.hpp"
-
-#include "hydroflex/core/error.hpp"
-
 #include "hydroflex/cases/case_kind.hpp"
+#include "hydroflex/core/error.hpp"
+#include "hydroflex/core/number_table.hpp"
 
 namespace hydroflex::cases {
 
@@ -229,7 +227,8 @@ std::vector<std::pair<rankine::RigidDof, double>> read_springs(io::CaseNode& roo
   return result;
 }
 
-std::optional<rankine::DecaySpec> read_decay(io::CaseNode& root, const std::vector<rankine::RigidDof>& dofs) {
+std::optional<rankine::DecaySpec> read_decay(io::CaseNode& root, const std::vector<rankine::RigidDof>& dofs,
+                                             double translation_limit, const char* limit_name) {
   if (!root.has("decay")) return std::nullopt;
   auto decay = root.section("decay");
   rankine::DecaySpec spec;
@@ -243,6 +242,13 @@ std::optional<rankine::DecaySpec> read_decay(io::CaseNode& root, const std::vect
     decay.problem("dof", e.problems().front().message);
   }
   spec.initial = decay.required_number("initial", io::NumberRange::any(), "m or rad");
+  const bool rotation = static_cast<int>(spec.dof) >= 3;
+  const double limit = rotation ? 0.5 : translation_limit;
+  if (std::abs(spec.initial) >= limit) {
+    decay.problem("initial", fmt::format("value out of range: expected |initial| < {} {} ({}), found {}",
+                                         limit, rotation ? "rad" : "m",
+                                         rotation ? "a small rotation" : limit_name, spec.initial));
+  }
   decay.finish();
   return spec;
 }

@@ -43,9 +43,13 @@ struct RankineCaseInput {
 /// The `springs` section: `<dof>: stiffness` (N/m or N m/rad) for any of the six dofs.
 [[nodiscard]] std::vector<std::pair<rankine::RigidDof, double>> read_springs(io::CaseNode& root);
 
-/// The `decay` section {dof (one of `dofs`), initial (m or rad)}; nothing when absent.
+/// The `decay` section {dof (one of `dofs`), initial (m or rad)}; nothing when absent. A linear
+/// decay needs a displacement the body can take: |initial| below `translation_limit` (m; named by
+/// `limit_name` in the message) for translations and below 0.5 rad for rotations, else a range
+/// problem on `decay.initial` (beyond, the body leaves the water or submerges).
 [[nodiscard]] std::optional<rankine::DecaySpec> read_decay(io::CaseNode& root,
-                                                           const std::vector<rankine::RigidDof>& dofs);
+                                                           const std::vector<rankine::RigidDof>& dofs,
+                                                           double translation_limit, const char* limit_name);
 
 /// The `waves` section: amplitude, heading_deg, frequencies (rad/s) or ka (ω²a/g), ramp_periods,
 /// fit_periods.

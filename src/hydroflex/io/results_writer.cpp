@@ -289,7 +289,8 @@ void ResultsWriter::add_labels(const std::string& dimension, const std::vector<s
 
 void ResultsWriter::add_string_variable(const VariableSpec& spec, const std::vector<std::string>& values) {
   HYDROFLEX_VERIFY(!materialised_, "string variables must be defined before the first record");
-  HYDROFLEX_VERIFY(spec.dimensions.size() == 1, "string variable " << spec.name << " needs exactly one dimension");
+  HYDROFLEX_VERIFY(spec.dimensions.size() == 1,
+                   "string variable " << spec.name << " needs exactly one dimension");
   HYDROFLEX_VERIFY(dimension_size(spec.dimensions.front()) == values.size(),
                    "string variable " << spec.name << " expects " << dimension_size(spec.dimensions.front())
                                       << " values, got " << values.size());
@@ -747,8 +748,8 @@ void ResultsWriter::create_file(const std::filesystem::path& path, const std::st
     std::vector<const char*> pointers;
     for (const auto& text : string_variables_[i].values) pointers.push_back(text.c_str());
     if (!pointers.empty()) {
-      check_nc(nc_put_var_string(ncid, string_ids[i], pointers.data()), "writing " + string_variables_[i].spec.name,
-               path);
+      check_nc(nc_put_var_string(ncid, string_ids[i], pointers.data()),
+               "writing " + string_variables_[i].spec.name, path);
     }
   }
   for (std::size_t i = 0; i < statics_.size(); ++i) {
