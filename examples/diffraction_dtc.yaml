@@ -21,3 +21,4 @@ panels: {stations: 60, girth: 14}
 free_surface: {upstream_lengths: 3.0, downstream_lengths: 3.0, side_lengths: 3.0, damping_lengths: 1.5,
                panels_per_length: 32, num_side: 32}
 waves: {amplitude: 0.01, heading_deg: 180, frequencies: [2.5, 3.0, 3.5, 4.0, 4.5]}   # rad/s
+reference: ../../shared/validation/dtc_nemoh_zero_speed.csv   # NEMOH v3 (code-to-code), drawn by hydroflex plot

@@ -81,7 +81,14 @@ def _get(tree, *keys):
 
 def ship_scales(ds):
     """The Scales of a results Dataset (see the module doc for the sources)."""
-    attrs = ds.attrs
+    # Global attributes, and the scalar variables of hull runs (waterline_length, displacement_mass).
+    attrs = dict(ds.attrs)
+    for name, variable in ds.variables.items():
+        if variable.ndim == 0 and name not in attrs:
+            try:
+                attrs[name] = float(variable.values)
+            except (TypeError, ValueError):
+                pass
     s = Scales()
     tree = _case_tree(attrs)
 
