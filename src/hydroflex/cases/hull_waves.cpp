@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -37,7 +38,7 @@ namespace {
 using core::Vec3;
 
 /// Default wavelengths of the hull wave runs, λ/L.
-const std::vector<double> kDefaultWavelengthRatios{0.5, 0.75, 1.0, 1.25, 1.5, 2.0};
+constexpr std::array<double, 6> kDefaultWavelengthRatios{0.5, 0.75, 1.0, 1.25, 1.5, 2.0};
 
 /// The `waves:` block of a hull run. Frequencies are resolved once L is known (after the cut).
 struct HullWavesInput {
@@ -55,13 +56,14 @@ HullWavesInput read_hull_waves(io::CaseNode& waves, double default_ramp_periods)
   w.heading = waves.angle_deg("heading_deg", 180.0);
   const bool has_omega = waves.has("frequencies");
   const bool has_ratio = waves.has("wavelength_ratios");
-  if (has_omega && has_ratio)
+  if (has_omega && has_ratio) {
     waves.problem("frequencies",
                   "give either `frequencies` (rad/s) or `wavelength_ratios` (lambda/L), not both");
+  }
   if (has_omega) w.frequencies = waves.number_list("frequencies", io::NumberRange::positive(), 1);
   if (has_ratio) w.wavelength_ratios = waves.number_list("wavelength_ratios", io::NumberRange::positive(), 1);
   if (!has_omega && !has_ratio) {
-    w.wavelength_ratios = kDefaultWavelengthRatios;
+    w.wavelength_ratios.assign(kDefaultWavelengthRatios.begin(), kDefaultWavelengthRatios.end());
     waves.accept("wavelength_ratios");
   }
   w.ramp_periods =
@@ -74,8 +76,9 @@ HullWavesInput read_hull_waves(io::CaseNode& waves, double default_ramp_periods)
 std::vector<double> resolve_frequencies(const HullWavesInput& w, double length, double gravity) {
   if (!w.frequencies.empty()) return w.frequencies;
   std::vector<double> omega;
-  for (const double r : w.wavelength_ratios)
+  for (const double r : w.wavelength_ratios) {
     omega.push_back(std::sqrt(2.0 * core::kPi * gravity / (r * length)));
+  }
   return omega;
 }
 
@@ -353,9 +356,10 @@ class HullMotionsRun final : public PreparedRun {
       nl.stretching = input_.nonlinear.stretching;
       nonlinear = std::make_unique<rankine::NonlinearFroudeKrylov>(
           flow.floating.placed.translated(Vec3(-flow.reference_x, 0.0, 0.0)), nl);
-      for (const double w : options.frequencies)
+      for (const double w : options.frequencies) {
         incident.emplace_back(
             waves::AiryWaveOptions{options.amplitude, w, options.heading, 0.0, 0.0, gravity});
+      }
       const double weight = model.mass * gravity;
       const Vec3 cog = model.cog;
       const double ramp_periods = options.ramp_periods;
@@ -496,8 +500,9 @@ void write_hull_scalars(io::ResultsWriter& writer, const PlacedHullFlow& flow,
       {static_cast<double>(flow.setup.free_surface.size())});
   // Zero speed: the encounter frequency is the wave frequency (kept beside it for the later runs
   // at speed, ω_e = ω − kU cos β).
-  if (!omega.empty())
+  if (!omega.empty()) {
     writer.add_variable({"encounter_frequency", {"omega"}, "rad s-1", "encounter frequency omega_e"}, omega);
+  }
 }
 
 // Batch writers of a finished hull run (the built-in body's runs append per frequency instead).
@@ -545,6 +550,7 @@ void write_diffraction_results(io::ResultsWriter& writer, const rankine::Diffrac
                        "|Froude-Krylov part of X_j| per m of wave amplitude"},
                       table(result.froude_krylov_force, [](std::complex<double> v) { return std::abs(v); }));
   std::vector<io::ResultsWriter::VariableId> ids;
+  ids.reserve(names.size());
   for (const auto& name : names) {
     ids.push_back(writer.add_time_series(
         {fmt::format("force_{}", name),
@@ -572,8 +578,9 @@ void write_motion_results(io::ResultsWriter& writer, const rankine::MotionResult
     writer.add_dimension("omega", nw);
     const std::vector<double> omega(result.frequencies.data(), result.frequencies.data() + nw);
     writer.add_variable({"omega", {"omega"}, "rad s-1", "radian frequency of the incident wave"}, omega);
-    for (const auto& axis : axes)
+    for (const auto& axis : axes) {
       writer.add_variable({axis.name, {"omega"}, "1", axis.long_name}, axis.values);
+    }
     const auto table = [&](auto part) {
       std::vector<double> values;
       for (const auto& row : result.rao) {
@@ -647,20 +654,22 @@ std::unique_ptr<PreparedRun> prepare_hull_motions(io::CaseDocument& doc, io::Cas
   in.rankine = read_hull_rankine_input(doc, root);
   in.dofs = read_rankine_dofs(root, {rankine::RigidDof::heave, rankine::RigidDof::pitch});
   in.mass_distribution = root.optional_file("mass_distribution");
-  if (in.mass_distribution && root.has("mass"))
+  if (in.mass_distribution && root.has("mass")) {
     root.problem("mass",
                  "give either `mass:` or `mass_distribution:` (a CSV of segments or stations), not both");
+  }
   auto nonlinear = root.section("nonlinear");
   in.nonlinear.froude_krylov = nonlinear.boolean("froude_krylov", false);
   in.nonlinear.restoring = nonlinear.boolean("restoring", false);
   in.nonlinear.stretching = nonlinear.choice("stretching", {"linear", "wheeler"}, "linear") == "wheeler"
                                 ? rankine::CrestStretching::wheeler
                                 : rankine::CrestStretching::linear;
-  if (in.nonlinear.froude_krylov != in.nonlinear.restoring)
+  if (in.nonlinear.froude_krylov != in.nonlinear.restoring) {
     nonlinear.problem(
         "froude_krylov",
         "expected `froude_krylov` and `restoring` both true (the weakly nonlinear integral over the "
         "instantaneous wetted hull) or both false (linear)");
+  }
   nonlinear.finish();
   auto mass = root.section("mass");
   in.mass_line = mass.line();

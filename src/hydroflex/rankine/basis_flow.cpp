@@ -158,12 +158,12 @@ BasisFlowSample BasisFlow::sample(const Vec3& point) const {
     const double sigma = sources_(static_cast<Eigen::Index>(j));
     for (const Symmetry::Image& image : images) {
       const Vec3 mirrored = image.reflection.cwiseProduct(point);
-      const Vec3& R = image.reflection;
+      const Vec3& reflection = image.reflection;
       gradient += sigma * image.sign *
-                  R.cwiseProduct(panel_integral(body_[j], mirrored, options_.integrals).gradient);
+                  reflection.cwiseProduct(panel_integral(body_[j], mirrored, options_.integrals).gradient);
       const Matrix3 h =
           panel_integral_hessian(body_[j], mirrored, options_.integrals, options_.difference_step);
-      hessian += sigma * image.sign * (R.asDiagonal() * h * R.asDiagonal());
+      hessian += sigma * image.sign * (reflection.asDiagonal() * h * reflection.asDiagonal());
     }
   }
   result.velocity = -gradient / kFourPi;
