@@ -198,6 +198,7 @@ TEST(BasisFlow, ProlateSpheroidSurfaceVelocityMatchesLambsCoefficient) {
     worst.push_back(max_error);
     std::printf("spheroid a/b = 3, polar %2d: max |∇Φ − exact|/U = %.3e (k1 = %.5f)\n", polar, max_error, k1);
   }
+  // The check is the decrease (first order); the 5 % bound on the finer mesh is a regression gate.
   EXPECT_LT(worst[1], worst[0]);
   EXPECT_LT(worst[1], 0.05);
 }

@@ -188,7 +188,8 @@ double median_step_seconds(FreeSurfaceMarcher& marcher, int steps) {
 /// y = 0 and z = 0), its velocity gradients on the hull (three offsets each), the rigid m-terms,
 /// and ∇Φ, ∇∇Φ at as many free-surface points.
 void BM_BasisFlowSetup(benchmark::State& state) {
-  const int polar = std::max(2, static_cast<int>(std::lround(std::sqrt(static_cast<double>(state.range(0)) / 2.0))));
+  const int polar =
+      std::max(2, static_cast<int>(std::lround(std::sqrt(static_cast<double>(state.range(0)) / 2.0))));
   const auto body = hemisphere_panels(HemisphereMeshOptions{1.0, 4 * polar, polar, false, MeshPart::half});
   Symmetry hull;
   hull.y_plane = Parity::even;
