@@ -95,9 +95,9 @@ DIFFRACTION = """case: diffraction
 body: {shape: hemisphere, radius: 1.0}
 dofs: [heave]
 water: {density: 1000.0}
-panels: {azimuth: 16, polar: 6}
+panels: {azimuth: 32, polar: 8}
 free_surface: {outer_radius: 40.0}
-waves: {amplitude: 0.02, heading_deg: 0.0, ka: [0.3, 0.6, 1.0], ramp_periods: 2, fit_periods: 3}
+waves: {amplitude: 0.02, heading_deg: 0.0, ka: [0.3, 0.4, 0.5, 0.6, 0.8, 1.0], ramp_periods: 2, fit_periods: 3}
 """
 
 
@@ -118,11 +118,14 @@ def resume_diffraction(work):
     run = subprocess.Popen([CLI, "run", case, "-o", killed, "-q", "--threads", "1"],
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     while run.poll() is None and records(os.path.join(killed, "results.nc")) < 1:
-        time.sleep(0.05)
+        time.sleep(0.005)
     run.send_signal(signal.SIGKILL)
     run.wait()
     done = records(os.path.join(killed, "results.nc"))
-    assert 1 <= done < 3, f"diffraction: {done} frequencies at the kill"
+    # Six frequencies on a mesh where each takes about 0.1 s, polled every 5 ms: the kill after the
+    # first record lands before the last one (three frequencies of 20 ms each could all finish
+    # between two polls).
+    assert 1 <= done < 6, f"diffraction: {done} frequencies at the kill"
     resumed = subprocess.run([CLI, "run", case, "-o", killed, "-q", "--threads", "1", "--resume"],
                              capture_output=True, text=True)
     assert resumed.returncode == 0, resumed.stderr
