@@ -224,6 +224,86 @@ TEST(ModalShip, WetTwoNodeFrequencyInCalmWaterMatchesTheInfiniteFrequencyPredict
   EXPECT_GT(std::abs(ship.vertical_bending_moment(ship.state().displacement, mid)), 0.0);
 }
 
+// Energy in calm water without structural damping (issue 12). The structure's energy
+// E_s = ½ q̇ᵀM_s q̇ + ½ qᵀK_s q changes by the work of the fluid forces on it,
+// F = F_flow − a0 q̈ − b0 q̇ − (C + c0) q (the flow's memory force and the local flow, hydrostatics
+// and weight), W = Σ ½(F^n + F^{n+1})·(q^{n+1} − q^n). For the velocity Verlet scheme the identity
+// is exact with the scheme's energy correction, E_s − (Δt²/8) q̈ᵀM_s q̈ − W = const, whatever F is, so
+// it holds to round-off when the force that moves the structure is the one whose work is summed
+// (no lagged or double-counted part); without the correction it holds to O((ωΔt)²/4) of the ring's
+// energy, within the issue's 1 % over 20 periods at this step (about 150 steps per 2-node period).
+// The ship and its local
+// flow, E = ½ q̇ᵀ(M_s + a0) q̇ + ½ qᵀ(K_s + C + c0) q, can only lose energy to the waves (the free
+// surface starts calm and the damping zone absorbs): it never rises above its start by more than the
+// same O((ωΔt)²) scheme error, and ends below it.
+TEST(ModalShip, StructuralEnergyChangeIsTheWorkOfTheFluidForces) {
+  const auto mesh = wigley_mesh();
+  const auto beam = uniform_beam(-0.5, 1.0, wigley_mass(), 0.0, 6.0);
+  const auto dry = structure::compute_dry_modes(beam, 10);
+  auto flow = rankine::wave_run_options_from(mesh.options);
+  flow.density = kRho;
+  flow.time_step = 0.00125;
+  ModalShipOptions options;
+  options.elastic_modes = 2;
+  options.damping_ratio = 0.0;
+  ModalShip ship(mesh.body, mesh.free_surface, flow, beam, dry, options);
+  const auto& m = ship.mass();
+  const auto& k = ship.structural_stiffness();
+  const auto& a0 = ship.flow().added_mass_infinite();
+  const auto& b0 = ship.flow().local_damping();
+  const core::MatrixX c = ship.restoring() + ship.flow().local_restoring();
+  VectorX q0 = VectorX::Zero(4);
+  q0[0] = 2e-3;  // heave: radiates waves
+  q0[2] = 1e-3;  // 2-node
+  ship.start(-1, q0);
+  auto fluid_force = [&](const ModalShip::State& s, const VectorX& flow_force) {
+    return VectorX(flow_force - a0 * s.acceleration - b0 * s.velocity - c * s.displacement);
+  };
+  auto structural_energy = [&](const ModalShip::State& s) {
+    return 0.5 * s.velocity.dot(m * s.velocity) + 0.5 * s.displacement.dot(k * s.displacement);
+  };
+  auto ship_energy = [&](const ModalShip::State& s) {
+    return 0.5 * s.velocity.dot((m + a0) * s.velocity) + 0.5 * s.displacement.dot((k + c) * s.displacement);
+  };
+  const double dt = flow.time_step;
+  auto correction = [&](const ModalShip::State& s) {
+    return dt * dt / 8.0 * s.acceleration.dot(m * s.acceleration);
+  };
+  const ModalShip::State first = ship.state();
+  VectorX force = fluid_force(first, ship.flow().force());
+  const double e0 = structural_energy(first), ship0 = ship_energy(first), corr0 = correction(first);
+  const double period = 2.0 * kPi / ship.wet_frequencies()[2];
+  const auto steps = static_cast<int>(20.0 * period / dt);
+  double work = 0.0, worst_exact = 0.0, worst_plain = 0.0, scale = e0, ship_max = ship0;
+  for (int n = 0; n < steps; ++n) {
+    const VectorX q = ship.state().displacement;
+    const auto step = ship.compute();
+    const VectorX next_force = fluid_force(step.state, step.flow.force);
+    // The force that moved the structure: M_s q̈ + K_s q = F at the new step.
+    EXPECT_LT((m * step.state.acceleration + k * step.state.displacement - next_force).norm(),
+              1e-9 * next_force.norm() + 1e-300);
+    work += 0.5 * (force + next_force).dot(step.state.displacement - q);
+    force = next_force;
+    ship.commit(step);
+    const auto& s = ship.state();
+    const double e = structural_energy(s);
+    scale = std::max(scale, e);
+    worst_exact = std::max(worst_exact, std::abs(e - correction(s) - (e0 - corr0) - work));
+    worst_plain = std::max(worst_plain, std::abs(e - e0 - work));
+    ship_max = std::max(ship_max, ship_energy(s));
+  }
+  const double ship_end = ship_energy(ship.state());
+  std::printf(
+      "energy over %d steps (20 wet 2-node periods): |E_s - W| / max E_s: with the Verlet correction %.2e, "
+      "plain %.2e; ship + local flow: max %.4f, end %.4f of its start\n",
+      steps, worst_exact / scale, worst_plain / scale, ship_max / ship0, ship_end / ship0);
+  EXPECT_LT(worst_exact, 1e-9 * scale);
+  EXPECT_LT(worst_plain, 0.01 * scale);
+  const double scheme = std::pow(ship.wet_frequencies().maxCoeff() * dt, 2);
+  EXPECT_LT(ship_max / ship0 - 1.0, scheme);
+  EXPECT_LT(ship_end, ship0);
+}
+
 // Force summation over the part forward of a cut at the aft end of the beam is the whole ship: its
 // vertical shear force is the heave equation's residual, zero to round-off at every step (same
 // adjoint functionals, restoring and inertia rows as the heave row) while the shear at midship is

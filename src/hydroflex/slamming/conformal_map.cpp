@@ -117,7 +117,18 @@ ConformalMap::ConformalMap(const SectionContour& contour, double contact_half_wi
   for (std::size_t j = 1; j < m; ++j) exponents_[j] = (angles_[j] - angles_[j - 1]) / core::kPi;
   exponents_[m] = -angles_[m - 1] / core::kPi;
   for (double mu : exponents_) rules_.push_back(one_sided_rule(mu));
-  solve_parameters(warm_start);
+  if (warm_start == nullptr) {
+    solve_parameters(nullptr);
+  } else {
+    // The warm start's prevertices can lie outside the basin of the fixed-point iteration (a vertex
+    // newly wetted far from where the guess puts it; seen on ship sections): start again from the
+    // flat-plate guess before giving up.
+    try {
+      solve_parameters(warm_start);
+    } catch (const core::NumericalError&) {
+      solve_parameters(nullptr);
+    }
+  }
 }
 
 double ConformalMap::log_abs_derivative(double xi, std::size_t skip) const {
@@ -263,14 +274,37 @@ void ConformalMap::solve_parameters(const ConformalMap* warm_start) {
   };
   std::vector<Eigen::VectorXd> history_u;
   std::vector<Eigen::VectorXd> history_r;
+  // Last iterate whose side integrals were all finite and positive, and its update: an Anderson
+  // step can overshoot so far that a prevertex gap next to ξ = 1 rounds to zero (a contact point
+  // just past a vertex; seen on ship sections), and the side integrals turn to inf/NaN. Such a
+  // trial is rejected: back to the last good iterate with a halved plain step and no history.
+  Eigen::VectorXd good_u;
+  Eigen::VectorXd good_r;
+  double damping = 1.0;
+  int rejections = 0;
+  constexpr int kMaxRejections = 30;
   for (iterations_ = 0;; ++iterations_) {
     set_prevertices(u);
     double total = 0.0;
+    bool finite = true;
     for (std::size_t j = 0; j < m; ++j) {
       l[j] = integrate_segment(prevertices_[j], prevertices_[j + 1]);
+      finite = finite && std::isfinite(l[j]) && l[j] > 0.0;
       total += l[j];
     }
     scale_ = total_length / total;
+    if (!finite || !std::isfinite(scale_)) {
+      if (good_u.size() == 0 || ++rejections > kMaxRejections || iterations_ >= kMaxIterations) {
+        throw core::NumericalError(
+            "conformal map: Schwarz-Christoffel parameter problem has no finite iterate at c = " +
+            std::to_string(contact_half_width_) + " (a prevertex gap rounds to zero)");
+      }
+      history_u.clear();
+      history_r.clear();
+      damping *= 0.5;
+      u = good_u + damping * good_r;
+      continue;
+    }
     residual_ = 0.0;
     for (std::size_t j = 0; j < m; ++j)
       residual_ = std::max(residual_, std::abs(scale_ * l[j] / lengths_[j] - 1.0));
@@ -288,6 +322,8 @@ void ConformalMap::solve_parameters(const ConformalMap* warm_start) {
       r(static_cast<Eigen::Index>(j)) = std::log(lengths_[j] / (scale_ * l[j])) / kappa;
     }
     r.array() -= r.mean();  // a common shift of all log-gaps changes nothing
+    good_u = u;
+    good_r = r;
     history_u.push_back(u);
     history_r.push_back(r);
     if (history_u.size() > static_cast<std::size_t>(kDepth) + 1) {

@@ -6,6 +6,7 @@
 #include <boost/math/special_functions/beta.hpp>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "hydroflex/core/constants.hpp"
 #include "hydroflex/slamming/gauss_quadrature.hpp"
@@ -89,6 +90,41 @@ TEST(ConformalMap, PolylineParameterProblemConvergesAndReproducesSideLengths) {
   }
   const core::Vec2 contact = map.body_point(1.0);
   EXPECT_NEAR(contact.x(), 0.8, 1e-11);
+}
+
+/// The first vertices of an ISSC 6750 TEU bow section (x = 4.0 m from AP; ship_slamming_sections),
+/// heights above the keel, m.
+SectionContour bow_section_start() {
+  const std::vector<core::Vec2> offsets{{0.0, 0.0},
+                                        {0.00522688762, 0.000273929573},
+                                        {0.0248634196, 0.0156777241},
+                                        {0.0397915159, 0.0310627241},
+                                        {0.0518092843, 0.0464467241},
+                                        {0.0612353839, 0.0618317241}};
+  SectionContourOptions options;
+  options.keel_strip_girth = 0.5;  // the keel strip is not a chine (the full contour's first 5 %)
+  return SectionContour::from_offsets(offsets, options);
+}
+
+TEST(ConformalMap, AWarmStartThatOvershootsIsRecovered) {
+  // The contact point 0.1 % of c past a vertex: the prevertex of that vertex is 1.7e-4 from ξ = 1.
+  // Warm-started from the map at c, the accelerated iteration for c(1 + 5e-7) once overshot until
+  // that gap rounded to zero, and the scale came out NaN without an error (a NaN Pc in the GWM
+  // table). The scale A(c) is smooth in c: the maps at c(1 + ε) must lie on the line through those
+  // at c and c(1 + 1e-7), up to the round-off of the side integrals (residual ≤ 1e-12) and the
+  // curvature term A'' (εc)² ≈ 1e-12 A.
+  const auto contour = bow_section_start();
+  const double c = 0.0248925384548;
+  const ConformalMap before(contour, 0.0235096196518);
+  const ConformalMap at(contour, c, &before);
+  const ConformalMap near(contour, c * (1.0 + 1e-7), &at);
+  const double slope = (near.scale() - at.scale()) / 1e-7;
+  for (const double step : {5e-7, 1e-6}) {
+    const ConformalMap warm(contour, c * (1.0 + step), &at);
+    ASSERT_TRUE(std::isfinite(warm.scale())) << "relative step " << step;
+    EXPECT_NEAR(warm.scale(), at.scale() + slope * step, 1e-10 * at.scale()) << "relative step " << step;
+    EXPECT_LT(warm.residual(), 1e-12);
+  }
 }
 
 }  // namespace

@@ -101,8 +101,19 @@ ContactPointTable::ContactPointTable(SectionContour contour, const ContactPointT
     for (const auto& v : vertices) {
       if (v.x() >= c && v.x() <= c + step) vertex_ahead = true;  // also a vertex at c itself
     }
-    const double c_other = vertex_ahead ? c - step : c + step;
-    const ConformalMap map_other(contour_, c_other, map.get());
+    double c_other = vertex_ahead ? c - step : c + step;
+    // A map that does not converge on one side (a vertex just behind or ahead of the contact
+    // point) is tried on the other side of c before the table gives up.
+    auto other_map = [&]() {
+      try {
+        return ConformalMap(contour_, c_other, map.get());
+      } catch (const core::NumericalError&) {
+        if (vertex_ahead) throw;
+        c_other = c - step;
+        return ConformalMap(contour_, c_other, map.get());
+      }
+    };
+    const ConformalMap map_other = other_map();
     const BodyTrace trace = map->body_trace(grid.xi);
     const BodyTrace trace_other = map_other.body_trace(grid.xi);
     const double a = map->scale();

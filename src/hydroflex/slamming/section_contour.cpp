@@ -31,7 +31,10 @@ SectionContour::SectionContour(std::vector<core::Vec2> vertices, const SectionCo
   double previous_angle = 0.0;
   for (std::size_t j = 0; j + 1 < vertices_.size(); ++j) {
     const core::Vec2 d = vertices_[j + 1] - vertices_[j];
-    if (d.x() <= 1e-9 * scale) {
+    // Vertical: a side within kVerticalSideSlope (dy/dz) of the vertical is the envelope's vertical
+    // side moved by the round-off of a cut; the contact point would climb it with dc/dh below
+    // that slope, which a table uniform in c cannot resolve (Pc ∝ tan of the slope angle).
+    if (d.x() <= 1e-9 * scale || d.x() <= kVerticalSideSlope * d.y()) {
       separation_vertex_ = j;
       separation_reason_ = fmt::format("maximum breadth (vertical side) at y = {:.4g} m, z = {:.4g} m",
                                        vertices_[j].x(), vertices_[j].y());

@@ -30,6 +30,9 @@ struct SectionContourOptions {
 
 class SectionContour {
  public:
+  /// A segment with |dy/dz| at most this (within 0.06° of the vertical) is a vertical side: the flow
+  /// separates at its lower end (maximum breadth).
+  static constexpr double kVerticalSideSlope = 1e-3;
   /// Wedge of deadrise `deadrise` (radians, in (0, π/2)) up to `half_breadth` (the chine, where the
   /// flow separates).
   static SectionContour wedge(double deadrise, double half_breadth);
