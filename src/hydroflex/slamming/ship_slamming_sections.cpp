@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <map>
 #include <utility>
@@ -126,7 +127,52 @@ void check_finite(const ContactPointTable& table) {
   }
 }
 
+/// Distance of p from an open polyline and the arc length of its nearest point.
+struct NearestPoint {
+  double distance = std::numeric_limits<double>::infinity();
+  double arc = 0.0;
+};
+NearestPoint nearest_on_polyline(const std::vector<core::Vec2>& v, const core::Vec2& p) {
+  NearestPoint best;
+  double s0 = 0.0;
+  if (v.size() == 1) best = {(p - v[0]).norm(), 0.0};
+  for (std::size_t i = 0; i + 1 < v.size(); ++i) {
+    const core::Vec2 d = v[i + 1] - v[i];
+    const double length = d.norm();
+    const double t = length > 0.0 ? std::clamp((p - v[i]).dot(d) / (length * length), 0.0, 1.0) : 0.0;
+    const double distance = (v[i] + t * d - p).norm();
+    if (distance < best.distance) best = {distance, s0 + t * length};
+    s0 += length;
+  }
+  return best;
+}
+
 }  // namespace
+
+double mean_of_largest_peaks(const std::vector<double>& series, std::size_t count, double level_fraction) {
+  double largest = 0.0;
+  for (const double v : series)
+    if (v > largest) largest = v;  // NaN compares false
+  if (!(largest > 0.0) || count == 0) return 0.0;
+  const double level = level_fraction * largest;
+  std::vector<double> peaks;
+  double peak = -1.0;  // < 0: not in an excursion
+  for (const double v : series) {
+    if (v > level) {
+      peak = std::max(peak, v);
+    } else if (!std::isnan(v) && peak >= 0.0) {
+      peaks.push_back(peak);
+      peak = -1.0;
+    }
+  }
+  if (peak >= 0.0) peaks.push_back(peak);
+  const std::size_t n = std::min(count, peaks.size());
+  std::partial_sort(peaks.begin(), peaks.begin() + static_cast<std::ptrdiff_t>(n), peaks.end(),
+                    std::greater<>());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum += peaks[i];
+  return sum / static_cast<double>(n);
+}
 
 ShipSection ship_section_from_cut(const geometry::SectionContour& cut, const ShipSectionOptions& options,
                                   const std::string& key) {
@@ -447,10 +493,159 @@ ShipSlammingSections::ShipSlammingSections(const geometry::HullMesh& hull,
   }
   // Start from the calm-water position: the first entry of an immersed section starts at its
   // draught (offset rule with A = −z_k0), not at A = 0.
+  std::vector<std::vector<PressureSensor>> pressure_sensors;
+  std::vector<std::vector<ForceSensor>> force_sensors;
+  place_sensors(hull, pressure_sensors, force_sensors);
   slamming_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    slamming_.emplace_back(tables[i], options_.density, options_.gravity);
+    slamming_.emplace_back(tables[i], options_.density, options_.gravity, std::move(pressure_sensors[i]),
+                           std::move(force_sensors[i]));
     slamming_.back().restore({false, false, 0.0, -sections_[i].keel_height});
+  }
+}
+
+void ShipSlammingSections::place_sensors(const geometry::HullMesh& hull,
+                                         std::vector<std::vector<PressureSensor>>& pressure,
+                                         std::vector<std::vector<ForceSensor>>& force) {
+  const auto& sensors = options_.sensors;
+  const std::size_t ns = sections_.size();
+  pressure.assign(ns, {});
+  force.assign(ns, {});
+  placements_.assign(sensors.size(), {});
+  pressure_index_.assign(sensors.size(), 0);
+  force_index_.assign(sensors.size(), std::string::npos);
+  std::vector<core::InputProblem> problems;
+  auto problem = [&](std::size_t k, const char* what, std::string message) {
+    problems.push_back({"", 0, 0, fmt::format("sensors[{}].{}", k, what), std::move(message)});
+  };
+  const double dx = options_.message_offset.x();
+  const double dz = options_.message_offset.z();
+  std::string ranges;
+  for (const auto& r : options_.resolved_regions())
+    ranges +=
+        fmt::format("{}[{:.6g}, {:.6g}]", ranges.empty() ? "" : ", ", r.x_range[0] - dx, r.x_range[1] - dx);
+  std::map<std::string, std::size_t> names;
+  for (std::size_t k = 0; k < sensors.size(); ++k) {
+    const ShipSensor& sensor = sensors[k];
+    if (sensor.name.empty()) {
+      problem(k, "name", "expected a sensor name, found none");
+    } else if (const auto [it, inserted] = names.emplace(sensor.name, k); !inserted) {
+      problem(k, "name",
+              fmt::format("expected a unique name, found '{}' again (sensors[{}])", sensor.name, it->second));
+    }
+    if (!(sensor.length >= 0.0 && sensor.girth >= 0.0) || (sensor.length > 0.0) != (sensor.girth > 0.0)) {
+      problem(k, "size",
+              fmt::format("expected a force panel [length, girth] with both > 0 m, found [{}, {}]",
+                          sensor.length, sensor.girth));
+    }
+    const core::Vec3& p = sensor.position;
+    const double x_in = p.x() - dx;
+    const double z_in = p.z() - dz;
+    std::size_t section = ns;
+    for (std::size_t i = 0; i < ns; ++i) {
+      if (p.x() >= strips_[i][0] && p.x() <= strips_[i][1]) {
+        section = i;
+        break;
+      }
+    }
+    if (section == ns) {
+      problem(k, "position",
+              fmt::format("sensor '{}': expected x within the slamming range {} m, found x = {:.6g} m",
+                          sensor.name, ranges, x_in));
+      continue;
+    }
+    const geometry::SectionContour cut = geometry::cut_section(hull, p.x(), options_.cut);
+    if (cut.points.size() < 2) {
+      problem(k, "position",
+              fmt::format("sensor '{}': the hull has no section at x = {:.6g} m", sensor.name, x_in));
+      continue;
+    }
+    std::vector<core::Vec2> cut_line;
+    cut_line.reserve(cut.points.size());
+    for (const auto& c : cut.points) cut_line.emplace_back(c.y, c.z);
+    const double tolerance = ShipSlammingSectionsOptions::kSensorHullTolerance * cut.points.back().girth;
+    const core::Vec2 point(std::abs(p.y()), p.z());
+    const NearestPoint on_hull = nearest_on_polyline(cut_line, point);
+    const double deck = cut.points[cut.deck_edge].z;
+    if (p.z() > deck + tolerance) {
+      problem(k, "position",
+              fmt::format("sensor '{}' at z = {:.6g} m is above the deck edge of the hull at x = {:.6g} m "
+                          "(z = {:.6g} m)",
+                          sensor.name, z_in, x_in, deck - dz));
+      continue;
+    }
+    if (on_hull.distance > tolerance) {
+      problem(k, "position",
+              fmt::format("sensor '{}' at (x, y, z) = ({:.6g}, {:.6g}, {:.6g}) m is off the hull surface: "
+                          "expected it within {:.3g} m ({} % of the girth) of the hull cut at its x, found "
+                          "{:.3g} m",
+                          sensor.name, x_in, p.y(), z_in, tolerance,
+                          100.0 * ShipSlammingSectionsOptions::kSensorHullTolerance, on_hull.distance));
+      continue;
+    }
+    // On the section's GWM contour (heights above its keel).
+    const ShipSection& s = sections_[section];
+    const NearestPoint on_section =
+        nearest_on_polyline(s.contour.vertices(), core::Vec2(point.x(), point.y() - s.keel_height));
+    SensorPlacement& placed = placements_[k];
+    placed.section = section;
+    placed.girth = on_section.arc;
+    placed.hull_distance = on_hull.distance;
+    placed.section_distance = on_section.distance;
+    if (on_section.distance > tolerance) {
+      core::warn(
+          "sensor '{}': {:.3g} m from the GWM contour of the section at x = {:.6g} m that it reads (the hull "
+          "changes over the half strip, or the contour was simplified there); read at girth {:.4g} m",
+          sensor.name, on_section.distance, s.x - dx, placed.girth);
+    }
+    pressure_index_[k] = pressure[section].size();
+    pressure[section].push_back({sensor.name, placed.girth});
+    if (sensor.is_force_sensor()) {
+      const double total = s.contour.total_girth();
+      placed.girth_start = placed.girth - 0.5 * sensor.girth;
+      placed.girth_end = placed.girth + 0.5 * sensor.girth;
+      if (placed.girth_end > total) {
+        problem(
+            k, "size",
+            fmt::format("sensor '{}': the panel reaches girth {:.4g} m, above the deck edge of the section "
+                        "at x = {:.6g} m (girth {:.4g} m)",
+                        sensor.name, placed.girth_end, s.x - dx, total));
+        continue;
+      }
+      if (placed.girth_start < 0.0) {
+        core::warn(
+            "sensor '{}': the panel crosses the keel; it is clipped to girth [0, {:.4g}] m of one side",
+            sensor.name, placed.girth_end);
+        placed.girth_start = 0.0;
+      }
+      force_index_[k] = force[section].size();
+      force[section].push_back({sensor.name, placed.girth_start, placed.girth_end});
+    }
+  }
+  if (!problems.empty()) throw core::InputError(std::move(problems));
+}
+
+void ShipSlammingSections::gather_sensors(ShipSlammingLoads& loads) const {
+  const std::size_t n = options_.sensors.size();
+  ShipSensorLoads& out = loads.sensors;
+  for (auto* v : {&out.pressure, &out.pressure_impact, &out.pressure_added_mass, &out.pressure_hydrostatic,
+                  &out.force, &out.force_impact, &out.force_added_mass, &out.force_hydrostatic}) {
+    v->assign(n, std::numeric_limits<double>::quiet_NaN());
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const SectionLoads& l = loads.sections[placements_[k].section];
+    const std::size_t p = pressure_index_[k];
+    out.pressure[k] = l.sensor_pressure[p];
+    out.pressure_impact[k] = l.sensor_pressure_impact[p];
+    out.pressure_added_mass[k] = l.sensor_pressure_added_mass[p];
+    out.pressure_hydrostatic[k] = l.sensor_pressure_hydrostatic[p];
+    const std::size_t f = force_index_[k];
+    if (f == std::string::npos) continue;
+    const double length = options_.sensors[k].length;
+    out.force[k] = length * l.sensor_force[f];
+    out.force_impact[k] = length * l.sensor_force_impact[f];
+    out.force_added_mass[k] = length * l.sensor_force_added_mass[f];
+    out.force_hydrostatic[k] = length * l.sensor_force_hydrostatic[f];
   }
 }
 
@@ -494,6 +689,7 @@ void ShipSlammingSections::compute(const std::vector<SectionState>& states, Ship
         break;
     }
   }
+  gather_sensors(loads);
 }
 
 void ShipSlammingSections::commit(const std::vector<SectionState>& states) {

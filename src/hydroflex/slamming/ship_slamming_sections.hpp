@@ -13,6 +13,9 @@
 ///     |--s0--|--s1--|--s2--|    |--s3--|--s4--| …      section i sits at the centre of its strip
 ///     x_aft            x_fore   x_aft         x_fore   [x_i − Δx_i/2, x_i + Δx_i/2]
 ///
+/// Sensors (ShipSensor) read the section whose strip holds them, at the girth of the contour point
+/// nearest to them: they see the same pressure the structure is loaded with over that strip.
+///
 /// The strips of a region tile it; sectional forces (N/m) are uniform over their strip when they
 /// are projected onto beam nodes or modes (project_on_nodes, project_on_mode).
 #pragma once
@@ -133,6 +136,46 @@ struct WaveAtSection {
                                            const WaveAtSection& wave, double speed,
                                            RelativeVelocity definition);
 
+/// A hull sensor (theory §10.5). A pressure gauge at a point of the hull surface, or, with a
+/// panel `length` × `girth` > 0, a force panel centred there that measures the normal force of
+/// the GWM pressure over its area (the seed's force sensors on the bow flare).
+struct ShipSensor {
+  std::string name;
+  core::Vec3 position = core::Vec3::Zero();  ///< m, in the frame of the hull given to ShipSlammingSections
+  double length = 0.0;                       ///< panel extent along x, m (0: pressure sensor)
+  double girth = 0.0;                        ///< panel extent along the girth, m (0: pressure sensor)
+  [[nodiscard]] bool is_force_sensor() const { return length > 0.0 && girth > 0.0; }
+  [[nodiscard]] double area() const { return length * girth; }
+};
+
+/// Where a ShipSensor reads the loads: the section whose strip holds its x (theory §10.5).
+struct SensorPlacement {
+  std::size_t section = 0;   ///< index of the section
+  double girth = 0.0;        ///< girth from the section's GWM keel of the contour point nearest the sensor, m
+  double girth_start = 0.0;  ///< force panel on the section's girth, m (clipped at the keel)
+  double girth_end = 0.0;    ///< m
+  double hull_distance = 0.0;  ///< distance of the sensor from the hull cut at its own x, m
+  /// Distance from the section's GWM contour (the hull's change of shape over the half strip, a
+  /// left-out bulb, the envelope), m.
+  double section_distance = 0.0;
+};
+
+/// Loads of the sensors for one trial state, one value per sensor (the sensor order of the
+/// options). Pressures in Pa at the sensor's girth; forces in N: the section's normal force per
+/// length over the panel's girth interval times the panel length (NaN for pressure sensors).
+struct ShipSensorLoads {
+  std::vector<double> pressure, pressure_impact, pressure_added_mass, pressure_hydrostatic;
+  std::vector<double> force, force_impact, force_added_mass, force_hydrostatic;
+};
+
+/// Mean of the `count` largest distinct peaks of a series (theory §10.5): the peaks are the maxima
+/// of the excursions of the series above `level_fraction` times its largest value (an excursion:
+/// a maximal run of samples above that level), so the wiggles of one slam count once. Fewer
+/// excursions than `count`: the mean of those there are; none (a series ≤ 0 or empty, NaN
+/// ignored): 0.
+[[nodiscard]] double mean_of_largest_peaks(const std::vector<double>& series, std::size_t count = 3,
+                                           double level_fraction = 0.1);
+
 /// A stretch of hull with its own sections.
 struct SlammingRegion {
   std::array<double, 2> x_range{0.0, 0.0};  ///< [x_aft, x_fore], m
@@ -157,6 +200,14 @@ struct ShipSlammingSectionsOptions {
   double pitch_reference_x = 0.0;  ///< x_ref of the pitch rotation, m
   RelativeVelocity relative_velocity = RelativeVelocity::ship_fixed;
   AppliedSlammingForce applied_force = AppliedSlammingForce::impact;
+  /// Pressure and force sensors (keys "sensors[i].…"); they read the loads and do not change them.
+  std::vector<ShipSensor> sensors;
+  /// A sensor farther than this fraction of the hull cut's girth from the hull surface (at its own
+  /// x) is bad input (theory §10.5).
+  static constexpr double kSensorHullTolerance = 0.01;
+  /// Subtracted from the sensor x and z in messages: the offset of the frame of `hull` from the
+  /// caller's input frame (the case's hull file frame), so that errors quote the user's numbers.
+  core::Vec3 message_offset = core::Vec3::Zero();
 
   static constexpr int kMinContactPoints = 10;
   /// The regions actually used (x_range / num_sections when `regions` is empty).
@@ -181,6 +232,7 @@ struct TablePreprocessing {
 struct ShipSlammingLoads {
   std::vector<SectionLoads> sections;  ///< per section: total and its impact, added-mass, hydrostatic parts
   std::vector<double> applied_force;   ///< N/m, vertical, upward: the part options.applied_force selects
+  ShipSensorLoads sensors;             ///< one value per options.sensors entry
 };
 
 class ShipSlammingSections {
@@ -201,6 +253,8 @@ class ShipSlammingSections {
   [[nodiscard]] const SlammingSection& slamming_section(std::size_t i) const { return slamming_[i]; }
   [[nodiscard]] const ShipSlammingSectionsOptions& options() const { return options_; }
   [[nodiscard]] const TablePreprocessing& preprocessing() const { return preprocessing_; }
+  /// One per options().sensors entry.
+  [[nodiscard]] const std::vector<SensorPlacement>& sensor_placements() const { return placements_; }
 
   /// Relative motion of every section (pure). `elastic` is empty (rigid hull) or one per section;
   /// the wave is sampled by wave_at_section at the sections' x.
@@ -215,11 +269,18 @@ class ShipSlammingSections {
 
  private:
   void check_size(std::size_t n, const char* what) const;
+  /// Places every sensor (InputError with every bad one) and gives each section its sensors.
+  void place_sensors(const geometry::HullMesh& hull, std::vector<std::vector<PressureSensor>>& pressure,
+                     std::vector<std::vector<ForceSensor>>& force);
+  void gather_sensors(ShipSlammingLoads& loads) const;
   ShipSlammingSectionsOptions options_;
   std::vector<ShipSection> sections_;
   std::vector<std::array<double, 2>> strips_;
   std::vector<SlammingSection> slamming_;
   TablePreprocessing preprocessing_;
+  std::vector<SensorPlacement> placements_;
+  /// Index of each sensor among its section's pressure sensors and force sensors (or npos).
+  std::vector<std::size_t> pressure_index_, force_index_;
 };
 
 /// Builds one table per contour in parallel (OpenMP); identical contours share one table; with a

@@ -680,5 +680,136 @@ TEST(ShipSlammingSections, BadInputNamesTheKey) {
             AppliedSlammingForce::dynamic);
 }
 
+/// Constant-velocity heave entry of the V prism (keel at the calm waterline at t = 0).
+std::vector<SectionState> heave_entry(const ShipSlammingSections& set, double t, double velocity) {
+  waves::AiryWaveOptions calm;
+  calm.amplitude = 0.0;
+  const waves::AiryWave wave(calm);
+  HeavePitchMotion rigid;
+  rigid.heave = -velocity * t;
+  rigid.heave_velocity = -velocity;
+  return set.relative_motions(rigid, {}, wave, t);
+}
+
+TEST(ShipSlammingSections, APressureSensorReadsItsSectionsPressureAtItsGirth) {
+  // Sensors on the flank of the V prism (keel at z = 0): P1 at the centre station of section 1,
+  // P2 off the station but inside strip 1 (a prism: same contour), F1 a force panel. Each must
+  // read what a SlammingSection on the same wedge reads at the girth y / cos β from the keel.
+  const double deadrise = deg_to_rad(20.0);
+  const HullMesh hull = v_prism(deadrise, deadrise, 0.5, 0.0, -1.0, 1.0, 8);
+  ShipSlammingSectionsOptions o = small_options();
+  const double y1 = 0.12, y2 = 0.3;
+  o.sensors = {{"P1", Vec3(0.0, y1, y1 * std::tan(deadrise))},
+               {"P2", Vec3(0.15, -y2, y2 * std::tan(deadrise))},
+               {"F1", Vec3(-0.05, y2, y2 * std::tan(deadrise)), 0.1, 0.08}};
+  ShipSlammingSections set(hull, o);
+  ASSERT_EQ(set.sensor_placements().size(), 3U);
+  for (const auto& placed : set.sensor_placements()) {
+    EXPECT_EQ(placed.section, 1U);
+    EXPECT_LT(placed.hull_distance, 1e-12);
+  }
+  const double g1 = y1 / std::cos(deadrise), g2 = y2 / std::cos(deadrise);
+  EXPECT_NEAR(set.sensor_placements()[0].girth, g1, 1e-12);
+  EXPECT_NEAR(set.sensor_placements()[1].girth, g2, 1e-12);
+  EXPECT_NEAR(set.sensor_placements()[2].girth_start, g2 - 0.04, 1e-12);
+  EXPECT_NEAR(set.sensor_placements()[2].girth_end, g2 + 0.04, 1e-12);
+  SlammingSection reference(std::make_shared<const ContactPointTable>(set.section(1).contour, o.table),
+                            o.density, o.gravity, {{"P1", g1}, {"P2", g2}}, {{"F1", g2 - 0.04, g2 + 0.04}});
+  ShipSlammingLoads loads;
+  double largest = 0.0;
+  for (int n = 0; n <= 80; ++n) {
+    const auto states = heave_entry(set, n * 2e-3, 1.0);
+    set.compute(states, loads);
+    const SectionLoads expected = reference.compute(states[1]);
+    const auto& s = loads.sensors;
+    // Same table, same girth up to the round-off of the projection: 1e-9 relative allows it.
+    auto near = [](double a, double b) { EXPECT_NEAR(a, b, 1e-9 * std::abs(b) + 1e-9); };
+    for (std::size_t k = 0; k < 2; ++k) {
+      near(s.pressure[k], expected.sensor_pressure[k]);
+      near(s.pressure_impact[k], expected.sensor_pressure_impact[k]);
+      near(s.pressure_added_mass[k], expected.sensor_pressure_added_mass[k]);
+      near(s.pressure_hydrostatic[k], expected.sensor_pressure_hydrostatic[k]);
+      EXPECT_TRUE(std::isnan(s.force[k]));  // pressure sensors have no force
+    }
+    near(s.force[2], 0.1 * expected.sensor_force[0]);
+    near(s.force_impact[2], 0.1 * expected.sensor_force_impact[0]);
+    near(s.force_hydrostatic[2], 0.1 * expected.sensor_force_hydrostatic[0]);
+    largest = std::max(largest, s.pressure[0]);
+    set.commit(states);
+    reference.commit(states[1]);
+  }
+  EXPECT_GT(largest, 0.0);  // the sensor was wetted
+}
+
+TEST(ShipSlammingSections, AForcePanelOverOneWholeSideCarriesHalfTheSectionalForce) {
+  // On a wedge ds cos β = dy: the normal force on one whole side times cos β is half the vertical
+  // sectional force (impact, added-mass and hydrostatic parts each), times the panel length.
+  const double deadrise = deg_to_rad(25.0);
+  const double half_breadth = 0.5;
+  const HullMesh hull = v_prism(deadrise, deadrise, half_breadth, 0.0, -1.0, 1.0, 8);
+  ShipSlammingSectionsOptions o = small_options();
+  const double girth = half_breadth / std::cos(deadrise);
+  const double y = 0.5 * half_breadth;
+  const double length = 0.2;
+  o.sensors = {{"side", Vec3(0.0, y, y * std::tan(deadrise)), length, girth}};
+  ShipSlammingSections set(hull, o);
+  ShipSlammingLoads loads;
+  int compared = 0;
+  for (int n = 0; n <= 80; ++n) {
+    const auto states = heave_entry(set, n * 2e-3, 1.0);
+    set.compute(states, loads);
+    const SectionLoads& l = loads.sections[1];
+    const auto& s = loads.sensors;
+    const double c = std::cos(deadrise) / length;
+    // The two sums use one node set with weights whose ratio is cos β up to round-off.
+    EXPECT_NEAR(c * s.force[0], 0.5 * l.vertical_force, 1e-9 * l.vertical_force + 1e-9) << n;
+    EXPECT_NEAR(c * s.force_impact[0], 0.5 * l.vertical_force_impact, 1e-9 * l.vertical_force + 1e-9) << n;
+    EXPECT_NEAR(c * s.force_added_mass[0], 0.5 * l.vertical_force_added_mass, 1e-9 * l.vertical_force + 1e-9);
+    EXPECT_NEAR(c * s.force_hydrostatic[0], 0.5 * l.vertical_force_hydrostatic,
+                1e-9 * l.vertical_force + 1e-9);
+    if (l.vertical_force_impact > 0.0) ++compared;
+    set.commit(states);
+  }
+  EXPECT_GT(compared, 40);
+}
+
+TEST(ShipSlammingSections, MeanOfTheThreeLargestPeaksCountsEachExcursionOnce) {
+  // Four humps of heights 3, 5, 4 and 1; the 5-hump has a second local maximum 4.9 (one slam's
+  // wiggle), which must not count as a peak of its own: (5 + 4 + 3) / 3 = 4.
+  const std::vector<double> series{0.0, 2.0, 3.0, 1.0, 0.0, 4.0, 5.0, 4.5, 4.9,
+                                   2.0, 0.0, 3.0, 4.0, 0.0, 0.2, 1.0, 0.4, 0.0};
+  EXPECT_DOUBLE_EQ(mean_of_largest_peaks(series), 4.0);
+  EXPECT_DOUBLE_EQ(mean_of_largest_peaks(series, 1), 5.0);
+  // The last hump (1.0, between 0.2 and 0.4) rises above the 10 % level (0.5): a fourth peak.
+  EXPECT_DOUBLE_EQ(mean_of_largest_peaks(series, 4), 13.0 / 4.0);
+  // Fewer excursions than asked for: the mean of those there are.
+  EXPECT_DOUBLE_EQ(mean_of_largest_peaks({0.0, 2.0, 0.0, 4.0, 0.0}), 3.0);
+  // A series ending inside an excursion; NaN samples (not recorded) are skipped.
+  EXPECT_DOUBLE_EQ(mean_of_largest_peaks({0.0, std::nan(""), 6.0, std::nan(""), 0.0, 3.0}), 4.5);
+  EXPECT_EQ(mean_of_largest_peaks({}), 0.0);
+  EXPECT_EQ(mean_of_largest_peaks({0.0, -1.0, 0.0}), 0.0);
+}
+
+TEST(ShipSlammingSections, BadSensorsNameTheKey) {
+  const double deadrise = deg_to_rad(20.0);
+  const HullMesh hull = v_prism(deadrise, deadrise, 0.5, 0.0, -1.0, 1.0, 4);
+  auto build = [&](std::vector<ShipSensor> sensors) {
+    ShipSlammingSectionsOptions o = small_options();
+    o.sensors = std::move(sensors);
+    return [&hull, o] { (void)ShipSlammingSections(hull, o); };
+  };
+  const double z = 0.2 * std::tan(deadrise);  // on the flank at y = 0.2
+  expect_input_error(build({{"", Vec3(0.0, 0.2, z)}}), "sensors[0].name");
+  expect_input_error(build({{"P", Vec3(0.0, 0.2, z)}, {"P", Vec3(0.1, 0.2, z)}}), "sensors[1].name");
+  expect_input_error(build({{"P", Vec3(0.8, 0.2, z)}}), "sensors[0].position");    // ahead of x_range
+  expect_input_error(build({{"P", Vec3(0.0, 0.25, z)}}), "sensors[0].position");   // 5 cm off the flank
+  expect_input_error(build({{"P", Vec3(0.0, 0.3, 0.5)}}), "sensors[0].position");  // above the deck
+  expect_input_error(build({{"F", Vec3(0.0, 0.2, z), 0.1, 0.0}}), "sensors[0].size");
+  expect_input_error(build({{"F", Vec3(0.0, 0.45, 0.45 * std::tan(deadrise)), 0.1, 0.2}}),
+                     "sensors[0].size");  // the panel reaches past the deck edge
+  // Within 1 % of the girth of the surface: accepted.
+  EXPECT_NO_THROW(build({{"P", Vec3(0.0, 0.2 + 0.002, z)}})());
+}
+
 }  // namespace
 }  // namespace hydroflex::slamming
