@@ -9,6 +9,12 @@
 # Output: modal coordinates, heave and pitch, and the VBM at the S4/S5 joint (x = 1.90455 m from AP,
 # the tank's VBM_4) by force summation (and by modal superposition); measured in
 # validation/issc2021_6750teu/measured_motions_vbm.csv (runs 179 and 142).
+# Sensors on the bow flare (like the seed's force sensors near the FP, Fig. 10): eight force panels
+# of 0.04 m x 0.04 m (2.6 m x 2.6 m full scale) at x = 3.95 ... 4.25 m from AP, z = 0.05 and 0.10 m
+# above the calm waterline, and two pressure gauges; y is the port half-breadth of the hull file at
+# (x, z), read from its panels (the cut of the mesh). Output: sensor_force(time, sensor) with its
+# impact, added-mass and hydrostatic parts, sensor_pressure, and sensor_peak_mean3 (the mean of the
+# three largest peaks, the seed's Fig. 19); reported in docs/validation.md.
 case: hydroelastic
 hull: {file: ../../shared/hulls/issc2021_6750teu/surface_mesh_mode_scale.hst}
 condition: {mass: 313.07, lcg: 2.13, vcg: 0.0717}
@@ -36,3 +42,14 @@ waves: {height: 0.463, period: 1.6805, heading_deg: 180, ramp_periods: 3}   # la
 sectional_loads: {cuts_x: [1.90455]}
 slamming: {model: gwm, sections: 21, x_range: [3.7, 4.3], contact_points: 60}   # bow flare, x from AP
 split_whipping: true
+sensors:
+  - {name: F1, position: [3.95, 0.150612, 0.05], size: [0.04, 0.04]}
+  - {name: F2, position: [4.05, 0.125499, 0.05], size: [0.04, 0.04]}
+  - {name: F3, position: [4.15, 0.100024, 0.05], size: [0.04, 0.04]}
+  - {name: F4, position: [4.25, 0.074134, 0.05], size: [0.04, 0.04]}
+  - {name: F5, position: [3.95, 0.203171, 0.10], size: [0.04, 0.04]}
+  - {name: F6, position: [4.05, 0.180332, 0.10], size: [0.04, 0.04]}
+  - {name: F7, position: [4.15, 0.156532, 0.10], size: [0.04, 0.04]}
+  - {name: F8, position: [4.25, 0.130175, 0.10], size: [0.04, 0.04]}
+  - {name: P1, position: [4.05, 0.097935, 0.02]}
+  - {name: P2, position: [4.05, 0.152633, 0.075]}

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -118,6 +119,135 @@ void shift_beam(structure::BeamDefinition& d, const FrameShift& s) {
   for (auto& x : d.required_nodes) x = s.x(x);
 }
 
+/// The `sensors:` list (hull file frame): `{name, position: [x, y, z]}` for a pressure gauge, with
+/// `size: [length_x, girth]` (m) or `area` (m², a square panel) for a force panel.
+std::vector<slamming::ShipSensor> read_sensors(io::CaseNode& root) {
+  std::vector<slamming::ShipSensor> sensors;
+  for (auto& item : root.section_list("sensors")) {
+    slamming::ShipSensor sensor;
+    sensor.name = item.required_text("name");
+    const auto p = item.number_list("position", io::NumberRange::any(), 3, true);
+    if (p.size() == 3)
+      sensor.position = Vec3(p[0], p[1], p[2]);
+    else if (!p.empty())
+      item.problem("position",
+                   fmt::format("expected [x, y, z] (m, hull file frame), found {} numbers", p.size()));
+    if (item.has("size") && item.has("area")) item.problem("area", "expected `size` or `area`, not both");
+    if (item.has("size")) {
+      const auto size = item.number_list("size", io::NumberRange::positive(), 2, true);
+      if (size.size() == 2) {
+        sensor.length = size[0];
+        sensor.girth = size[1];
+      } else if (!size.empty()) {
+        item.problem("size", fmt::format("expected [length_x, girth] (m), found {} numbers", size.size()));
+      }
+    } else if (item.has("area")) {
+      sensor.length = sensor.girth =
+          std::sqrt(item.required_number("area", io::NumberRange::positive(), "m2"));
+    }
+    item.finish();
+    sensors.push_back(std::move(sensor));
+  }
+  return sensors;
+}
+
+/// The sensors' results: coordinates, their time series (incremental, one record per step) and, at
+/// the end, the mean of the three largest peaks (theory §10.5).
+class SensorOutput {
+ public:
+  SensorOutput(io::ResultsWriter& writer, const slamming::ShipSlammingSections& sections, const Vec3& offset)
+      : sensors_(sections.options().sensors) {
+    const auto& placed = sections.sensor_placements();
+    std::vector<std::string> names, kinds;
+    std::vector<double> x, y, z, girth, section, area;
+    for (std::size_t k = 0; k < sensors_.size(); ++k) {
+      const auto& s = sensors_[k];
+      names.push_back(s.name);
+      kinds.emplace_back(s.is_force_sensor() ? "force" : "pressure");
+      x.push_back(s.position.x() - offset.x());
+      y.push_back(s.position.y());
+      z.push_back(s.position.z() - offset.z());
+      girth.push_back(placed[k].girth);
+      section.push_back(static_cast<double>(placed[k].section));
+      area.push_back(s.area());
+    }
+    writer.add_dimension("sensor", sensors_.size());
+    writer.add_labels("sensor", names);
+    writer.add_string_variable({"sensor_kind", {"sensor"}, "", "force (a panel) or pressure (a gauge)"},
+                               kinds);
+    writer.add_variable({"sensor_x", {"sensor"}, "m", "sensor x (hull file frame)"}, x);
+    writer.add_variable({"sensor_y", {"sensor"}, "m", "sensor y (hull file frame)"}, y);
+    writer.add_variable({"sensor_z", {"sensor"}, "m", "sensor z (hull file frame)"}, z);
+    writer.add_variable({"sensor_girth", {"sensor"}, "m", "girth from the keel of the GWM section read"},
+                        girth);
+    writer.add_variable({"sensor_section", {"sensor"}, "1", "index of the slamming section read"}, section);
+    writer.add_variable({"sensor_area", {"sensor"}, "m2", "force panel area (0: pressure sensor)"}, area);
+    const std::array<std::string, 4> suffix{"", "_impact", "_added_mass", "_hydrostatic"};
+    const std::array<std::string, 4> part{"total", "impact part (rho hdot^2 Pv)",
+                                          "added-mass part (rho hddot Pw)", "hydrostatic part"};
+    for (std::size_t i = 0; i < 4; ++i) {
+      pressure_[i] = writer.add_time_series({"sensor_pressure" + suffix[i],
+                                             {"time", "sensor"},
+                                             "Pa",
+                                             "GWM pressure at the sensor, " + part[i]});
+      force_[i] =
+          writer.add_time_series({"sensor_force" + suffix[i],
+                                  {"time", "sensor"},
+                                  "N",
+                                  "GWM normal force on the panel (NaN: pressure sensor), " + part[i]});
+    }
+    history_.resize(sensors_.size());
+    impact_history_.resize(sensors_.size());
+  }
+
+  void record(io::ResultsWriter& writer, const slamming::ShipSensorLoads& l) {
+    const std::array<const std::vector<double>*, 4> p{&l.pressure, &l.pressure_impact, &l.pressure_added_mass,
+                                                      &l.pressure_hydrostatic};
+    const std::array<const std::vector<double>*, 4> f{&l.force, &l.force_impact, &l.force_added_mass,
+                                                      &l.force_hydrostatic};
+    for (std::size_t i = 0; i < 4; ++i) {
+      writer.set(pressure_[i], *p[i]);
+      writer.set(force_[i], *f[i]);
+    }
+    for (std::size_t k = 0; k < sensors_.size(); ++k) {
+      const bool force = sensors_[k].is_force_sensor();
+      history_[k].push_back(force ? l.force[k] : l.pressure[k]);
+      impact_history_[k].push_back(force ? l.force_impact[k] : l.pressure_impact[k]);
+    }
+  }
+
+  /// Writes sensor_peak_mean3 and returns a note for the summary.
+  std::string finish(io::ResultsWriter& writer) const {
+    std::vector<double> peaks, impact_peaks;
+    std::string note = "sensor peaks (mean of the 3 largest):";
+    for (std::size_t k = 0; k < sensors_.size(); ++k) {
+      peaks.push_back(slamming::mean_of_largest_peaks(history_[k], 3));
+      impact_peaks.push_back(slamming::mean_of_largest_peaks(impact_history_[k], 3));
+      note += fmt::format(" {} {:.4g} {}", sensors_[k].name, peaks.back(),
+                          sensors_[k].is_force_sensor() ? "N" : "Pa");
+    }
+    writer.add_variable({"sensor_peak_mean3",
+                         {"sensor"},
+                         "N or Pa",
+                         "mean of the three largest peaks of sensor_force (force sensors, N) or of "
+                         "sensor_pressure (pressure sensors, Pa), see sensor_kind"},
+                        peaks);
+    writer.add_variable({"sensor_peak_mean3_impact",
+                         {"sensor"},
+                         "N or Pa",
+                         "mean of the three largest peaks of the impact part (of sensor_force_impact or "
+                         "sensor_pressure_impact, as sensor_peak_mean3)"},
+                        impact_peaks);
+    return note;
+  }
+
+ private:
+  std::vector<slamming::ShipSensor> sensors_;
+  std::array<io::ResultsWriter::VariableId, 4> pressure_{}, force_{};
+  std::vector<std::vector<double>> history_;         ///< the peak series of each sensor, one value per record
+  std::vector<std::vector<double>> impact_history_;  ///< its impact part
+};
+
 class HydroelasticRun final : public PreparedRun {
  public:
   explicit HydroelasticRun(HydroelasticInput input) : input_(std::move(input)) {}
@@ -189,6 +319,8 @@ class HydroelasticRun final : public PreparedRun {
       so.gravity = gravity;
       so.forward_speed = options.speed();
       so.pitch_reference_x = 0.0;
+      so.message_offset = shift.offset;
+      for (auto& sensor : so.sensors) sensor.position += shift.offset;
       try {
         auto sections = std::make_unique<slamming::ShipSlammingSections>(
             flow.floating.placed.translated(Vec3(-flow.reference_x, 0.0, 0.0)), so);
@@ -271,6 +403,7 @@ class HydroelasticRun final : public PreparedRun {
     const auto id_iterations = writer.add_time_series(
         {"coupling_iterations", {"time"}, "1", "evaluations of the slamming load in the step (1: explicit)"});
     int iterations_now = 0, iterations_max = 0, unconverged = 0;
+    std::optional<SensorOutput> sensor_output;
     std::optional<io::ResultsWriter::VariableId> id_slam_modal, id_slam, id_slam_impact, id_slam_added,
         id_slam_static, id_penetration, id_vbm_free, id_vbm_whip;
     if (slam) {
@@ -294,6 +427,8 @@ class HydroelasticRun final : public PreparedRun {
           {"slamming_force_hydrostatic", {"time", "section"}, "N m-1", "hydrostatic part"});
       id_penetration = writer.add_time_series(
           {"section_penetration", {"time", "section"}, "m", "relative penetration h of each section"});
+      if (!slam->sections().options().sensors.empty())
+        sensor_output.emplace(writer, slam->sections(), shift.offset);
       if (unslammed && !cuts.empty()) {
         id_vbm_free = writer.add_time_series({"vertical_bending_moment_without_slamming",
                                               {"time", "cut"},
@@ -422,6 +557,7 @@ class HydroelasticRun final : public PreparedRun {
         writer.set(*id_slam_added, added);
         writer.set(*id_slam_static, hydrostatic);
         writer.set(*id_penetration, h);
+        if (sensor_output) sensor_output->record(writer, r.loads.sensors);
       }
       if (id_vbm_free) {
         std::vector<double> free, whip;
@@ -487,6 +623,7 @@ class HydroelasticRun final : public PreparedRun {
                       "steps not converged",
                       iterations_max,
                       ship_options.coupling_iterations > 1 ? "Aitken fixed point" : "explicit", unconverged));
+    if (sensor_output) summary.notes.push_back(sensor_output->finish(writer));
     summary.notes.push_back(fmt::format("time step {:.4g} s, {} steps; flow setup {:.2f} s",
                                         options.time_step, steps, ship->flow().setup_seconds()));
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -684,6 +821,14 @@ std::unique_ptr<PreparedRun> prepare_hydroelastic(io::CaseDocument& doc, io::Cas
     if (block->has("cache_directory")) o.cache_directory = block->path_value("cache_directory", "");
     block->finish();
     in.slamming = sl;
+  }
+  if (root.has("sensors")) {
+    auto sensors = read_sensors(root);
+    if (!(in.slamming && in.slamming->active()))
+      root.problem("sensors",
+                   "expected a `slamming:` block: the sensors read the GWM pressure of its sections");
+    else
+      in.slamming->options.sensors = std::move(sensors);
   }
   if (auto coupling = root.optional_section("coupling")) {
     in.coupling_iterations = static_cast<int>(coupling->number(

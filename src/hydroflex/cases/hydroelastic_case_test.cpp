@@ -1,11 +1,14 @@
 // `case: hydroelastic` end to end on a flexible Wigley hull: the run writes the modal coordinates,
 // the rigid motions and the VBM at the cuts; bad input names the key. The physics is verified in
 // hydroelastic_test (library) and docs/validation.md.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -14,6 +17,7 @@
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/io/case_reader.hpp"
 #include "hydroflex/io/results_writer.hpp"
+#include "hydroflex/slamming/ship_slamming_sections.hpp"
 
 namespace hydroflex::cases {
 namespace {
@@ -196,6 +200,116 @@ TEST(HydroelasticCase, AtForwardSpeedTheRingStaysAtItsWetFrequencyAndDoesNotGrow
   EXPECT_LT(last, 1.05 * first);
 }
 
+/// A point of the classic Wigley hull of wigley_case below the waterline: y = (B/2)(1 − ξ²)(1 − ζ²).
+std::string wigley_point(double x, double z) {
+  const double xi = 2.0 * x, zeta = z / 0.0625;
+  return fmt::format("[{}, {:.9f}, {}]", x, 0.05 * (1.0 - xi * xi) * (1.0 - zeta * zeta), z);
+}
+
+// Sensors on the bow of the flexible Wigley slam: two force panels and a pressure gauge read the GWM
+// pressure of the sections they lie on; the parts add up to the total; sensor_peak_mean3 is the mean
+// of the three largest peaks; every sensor sees an impact part. The Wigley bow is no flare (steep V
+// sections, vertical sides above the waterline, and the bow goes under in this wave), so its force
+// peaks are hydrostatic; the seed's finding that the impact part dominates the force peak of a flare
+// sensor is checked on the 6750 TEU bow flare (docs/validation.md).
+TEST(HydroelasticCase, BowSensorsRecordForcesWithTheirImpactPartAndPeakMeans) {
+  const std::string sensors = "sensors:\n  - {name: F1, position: " + wigley_point(0.40, -0.02) +
+                              ", size: [0.02, 0.01]}\n  - {name: F2, position: " + wigley_point(0.44, -0.03) +
+                              ", area: 1.0e-4}\n  - {name: P1, position: " + wigley_point(0.40, -0.035) +
+                              "}\n";
+  const auto path =
+      run_case(wigley_case("time: {time_step: 0.0025, duration: 2.0}\n"
+                           "waves: {height: 0.1, period: 0.8, heading_deg: 180, ramp_periods: 1}\n"
+                           "slamming: {sections: 11, x_range: [0.25, 0.48], contact_points: 40}\n" +
+                           sensors),
+               "hydroelastic_sensors");
+  io::ResultsFile file(path);
+  const auto time = file.values("time");
+  const auto force = file.values("sensor_force");
+  const auto impact = file.values("sensor_force_impact");
+  const auto added = file.values("sensor_force_added_mass");
+  const auto hydrostatic = file.values("sensor_force_hydrostatic");
+  const auto pressure = file.values("sensor_pressure");
+  const auto pressure_impact = file.values("sensor_pressure_impact");
+  const auto peaks = file.values("sensor_peak_mean3");
+  const auto x = file.values("sensor_x");
+  ASSERT_EQ(force.size(), 3 * time.size());
+  ASSERT_EQ(peaks.size(), 3U);
+  EXPECT_DOUBLE_EQ(x[1], 0.44);  // the hull file frame
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::vector<double> series;
+    std::size_t largest = 0;
+    for (std::size_t i = 0; i < time.size(); ++i) {
+      const std::size_t j = 3 * i + k;
+      series.push_back(k < 2 ? force[j] : pressure[j]);
+      if (k == 2) {
+        EXPECT_TRUE(std::isnan(force[j]));  // a pressure gauge has no force
+        continue;
+      }
+      EXPECT_NEAR(force[j], impact[j] + added[j] + hydrostatic[j], 1e-12 * std::abs(force[j]) + 1e-12);
+      if (force[j] > force[3 * largest + k]) largest = i;
+    }
+    EXPECT_DOUBLE_EQ(peaks[k], slamming::mean_of_largest_peaks(series));
+    EXPECT_GT(peaks[k], 0.0) << k;
+    double impact_peak = 0.0;
+    for (std::size_t i = 0; i < time.size(); ++i)
+      impact_peak = std::max(impact_peak, (k < 2 ? impact : pressure_impact)[3 * i + k]);
+    EXPECT_GT(impact_peak, 0.0) << k;  // every sensor was slammed
+    if (k < 2) {
+      const std::size_t j = 3 * largest + k;
+      std::printf(
+          "sensor F%zu: largest force %.4g N at t = %.3f s, impact part %.1f %%, added-mass %.1f %%, "
+          "hydrostatic %.1f %%; peak mean of 3: %.4g N\n",
+          k + 1, force[j], time[largest], 100.0 * impact[j] / force[j], 100.0 * added[j] / force[j],
+          100.0 * hydrostatic[j] / force[j], peaks[k]);
+    }
+  }
+}
+
+// The seed's finding on a ship (Fig. 18): on the 6750 TEU bow flare the impact part dominates the
+// force peak of the foremost panels. The example case itself (examples/), shortened to the ramp and
+// two wave periods and without the split_whipping companion run. Which panels this holds for, and
+// the share, are reported in docs/validation.md.
+TEST(HydroelasticCase, OnTheContainershipFlareTheImpactPartDominatesTheForcePeak) {
+  const std::filesystem::path example =
+      std::filesystem::path(HYDROFLEX_SOURCE_DIR) / "examples" / "hydroelastic_6750teu_slamming.yaml";
+  const std::string hull =
+      std::string(HYDROFLEX_SHARED_DIR) + "/hulls/issc2021_6750teu/surface_mesh_mode_scale.hst";
+  if (!std::filesystem::exists(hull)) GTEST_SKIP() << "hull missing: " << hull;
+  std::ifstream in(example);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string step = "time: {time_step: 0.003}";
+  ASSERT_NE(text.find(step), std::string::npos);
+  text.replace(text.find(step), step.size(), "time: {time_step: 0.003, duration: 8.5}");
+  text.replace(text.find("split_whipping: true"), 20, "split_whipping: false");
+  auto doc = io::CaseDocument::parse(text, example.string(), example.parent_path());
+  auto run = prepare_case(doc);
+  ASSERT_NE(run, nullptr);
+  const auto out = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / "hydroelastic_6750teu_sensors";
+  std::filesystem::remove_all(out);
+  (void)run->run(RunContext{out, 0, core::Verbosity::quiet, example.string()});
+  io::ResultsFile file(out / "results.nc");
+  const auto time = file.values("time");
+  const auto x = file.values("sensor_x");
+  const auto force = file.values("sensor_force");
+  const auto impact = file.values("sensor_force_impact");
+  const std::size_t ns = x.size();
+  int checked = 0;
+  for (std::size_t k = 0; k < ns; ++k) {
+    if (!(x[k] > 4.1) || std::isnan(force[k])) continue;  // the foremost force panels
+    std::size_t largest = 0;
+    for (std::size_t i = 0; i < time.size(); ++i)
+      if (force[ns * i + k] > force[ns * largest + k]) largest = i;
+    const double total = force[ns * largest + k], part = impact[ns * largest + k];
+    std::printf("6750 TEU panel %zu at x = %.3f m: force peak %.4g N at t = %.3f s, impact part %.4g N\n", k,
+                x[k], total, time[largest], part);
+    EXPECT_GT(total, 0.0);
+    EXPECT_GT(part, 0.5 * total) << k;  // dominates: more than half of the total at its peak
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4);
+}
+
 TEST(HydroelasticCase, BadInputNamesTheKey) {
   EXPECT_NE(problems_of(wigley_case("waves: {height: 0.01}\n")).find("period"), std::string::npos);
   EXPECT_NE(problems_of(wigley_case("initial: {mode: torsion, value: 1.0}\n")).find("initial.mode"),
@@ -206,6 +320,28 @@ TEST(HydroelasticCase, BadInputNamesTheKey) {
   EXPECT_NE(problems_of(wigley_case("slamming: {sections: 5}\n")).find("slamming.x_range"),
             std::string::npos);
   EXPECT_NE(problems_of(wigley_case("slamming: {sections: 5, x_range: [0.6, 0.9]}\n")).find("slamming"),
+            std::string::npos);
+  const std::string slamming = "slamming: {sections: 5, x_range: [0.25, 0.48], contact_points: 20}\n";
+  auto sensor_problems = [&](const std::string& sensors) {
+    return problems_of(wigley_case(slamming + "sensors:\n" + sensors));
+  };
+  const std::string on_hull = wigley_point(0.40, -0.02);
+  EXPECT_NE(sensor_problems("  - {position: " + on_hull + "}\n").find("sensors[0].name"), std::string::npos);
+  EXPECT_NE(
+      sensor_problems("  - {name: A, position: " + on_hull + "}\n  - {name: A, position: " + on_hull + "}\n")
+          .find("sensors[1].name"),
+      std::string::npos);
+  EXPECT_NE(sensor_problems("  - {name: A, position: [0.40, 0.03, -0.02]}\n").find("off the hull"),
+            std::string::npos);
+  EXPECT_NE(
+      sensor_problems("  - {name: A, position: " + wigley_point(0.1, -0.02) + "}\n").find("slamming range"),
+      std::string::npos);
+  EXPECT_NE(sensor_problems("  - {name: A, position: [0.40, 0.018, 0.08]}\n").find("above the deck"),
+            std::string::npos);
+  EXPECT_NE(
+      sensor_problems("  - {name: A, position: " + on_hull + ", size: [0.01]}\n").find("sensors[0].size"),
+      std::string::npos);
+  EXPECT_NE(problems_of(wigley_case("sensors:\n  - {name: A, position: " + on_hull + "}\n")).find("sensors"),
             std::string::npos);
   std::string heavy = wigley_case("");
   heavy.replace(heavy.find("mass_per_length: 2.7778"), 23, "mass_per_length: 3.0");

@@ -521,9 +521,10 @@ void ShipSlammingSections::place_sensors(const geometry::HullMesh& hull,
   const double dx = options_.message_offset.x();
   const double dz = options_.message_offset.z();
   std::string ranges;
-  for (const auto& r : options_.resolved_regions())
+  for (const auto& r : options_.resolved_regions()) {
     ranges +=
         fmt::format("{}[{:.6g}, {:.6g}]", ranges.empty() ? "" : ", ", r.x_range[0] - dx, r.x_range[1] - dx);
+  }
   std::map<std::string, std::size_t> names;
   for (std::size_t k = 0; k < sensors.size(); ++k) {
     const ShipSensor& sensor = sensors[k];
