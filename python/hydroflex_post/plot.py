@@ -764,6 +764,71 @@ def _hydroelastic_figures(ctx):
             fig.suptitle("slamming force projected on the elastic modes", fontsize=10)
             out.append(("modal_slamming_force", fig))
             ctx.handled.add("modal_slamming_force")
+    out += _sensor_figures(ctx)
+    return out
+
+
+SENSOR_DESCRIPTIONS = ("sensor_kind", "sensor_x", "sensor_y", "sensor_z", "sensor_girth", "sensor_section",
+                       "sensor_area")
+
+
+def _sensor_figures(ctx):
+    """Hull sensors of the hydroelastic run (seed Figs. 18-19): each force panel's force with its
+    impact part, each pressure gauge's pressure with its impact part, and the peak averages
+    (sensor_peak_mean3) over the sensors ordered by x."""
+    ds, plt = ctx.ds, ctx.plt
+    if "sensor" not in ds.dims or "sensor_force" not in ds:
+        return []
+    time = ds["time"].values
+    names = _labels(ds, "sensor")
+    n = len(names)
+    kind = [str(v) for v in ds["sensor_kind"].values] if "sensor_kind" in ds else \
+        ["pressure" if np.all(np.isnan(ds["sensor_force"].values[:, k])) else "force" for k in range(n)]
+    x = np.asarray(ds["sensor_x"].values, dtype=float) if "sensor_x" in ds else np.arange(n, dtype=float)
+    out = []
+    for which, units, unit_text in (("force", "N", "N"), ("pressure", "Pa", "Pa")):
+        sensors = [k for k in np.argsort(x, kind="stable") if kind[k] == which]
+        total, impact = f"sensor_{which}", f"sensor_{which}_impact"
+        if not sensors or total not in ds:
+            continue
+        fig, axes = _new_figure(plt, len(sensors), row_height=2.2)
+        for ax, k in zip(axes, sensors):
+            _plot(ax, time, ds[total].values[:, k], units, linewidth=1.3, label="GWM (total)")
+            if impact in ds:
+                _plot(ax, time, ds[impact].values[:, k], units, linestyle="--", linewidth=1.0, label="GWM (impact)")
+            ax.set_ylabel(f"{which} [{unit_text}]")
+            ax.set_title(f"{names[k]} at x = {x[k]:.4g} m", fontsize=9, loc="left")
+            ax.grid(True, alpha=0.3)
+            _legend(ax)
+        axes[-1].set_xlabel(_label(ds["time"]))
+        fig.suptitle(f"sensor {which}s with their impact part", fontsize=10)
+        out.append((f"sensor_{which}", fig))
+    if "sensor_peak_mean3" in ds:
+        peaks = np.asarray(ds["sensor_peak_mean3"].values, dtype=float)
+        impact_peaks = np.asarray(ds["sensor_peak_mean3_impact"].values, dtype=float) \
+            if "sensor_peak_mean3_impact" in ds else None
+        groups = [(w, u) for w, u in (("force", "N"), ("pressure", "Pa")) if w in kind]
+        fig, axes = _new_figure(plt, len(groups), row_height=3.0, sharex=False)
+        for ax, (which, units) in zip(axes, groups):
+            sensors = [k for k in np.argsort(x, kind="stable") if kind[k] == which]
+            pos = np.arange(len(sensors))
+            width = 0.4 if impact_peaks is not None else 0.8
+            bars = ax.bar(pos - (width / 2 if impact_peaks is not None else 0.0), peaks[sensors], width,
+                          label="total (average of 3 largest peaks)")
+            for b in bars:
+                b.set_gid(units)
+            if impact_peaks is not None:
+                bars = ax.bar(pos + width / 2, impact_peaks[sensors], width, label="impact part (same)")
+                for b in bars:
+                    b.set_gid(units)
+            ax.set_xticks(pos, [f"{names[k]}\nx = {x[k]:.4g} m" for k in sensors], fontsize=7)
+            ax.set_ylabel(f"{which} [{units}]")
+            ax.grid(True, axis="y", alpha=0.3)
+            _legend(ax)
+        fig.suptitle("spatial distribution of the sensor peak averages (mean of the 3 largest peaks)",
+                     fontsize=10)
+        out.append(("sensor_peak_mean3", fig))
+    ctx.handled.update(name for name in ds.variables if str(name).startswith("sensor_"))
     return out
 
 

@@ -372,6 +372,47 @@ def test_hydroelastic_vbm_with_and_without_slamming_and_the_slamming_waterfall(t
     assert "whipping_vertical_bending_moment" not in figs
 
 
+def test_hydroelastic_sensor_forces_with_their_impact_part_and_the_peak_averages(tmp_path):
+    path = tmp_path / "results.nc"
+    t = np.linspace(0, 2, 41)
+    force = np.stack([np.sin(t), 2 * np.sin(t), np.full(41, np.nan)], axis=1)
+    pressure = np.stack([np.cos(t), np.cos(t), 1e3 * np.cos(t)], axis=1)
+    with netCDF4.Dataset(path, "w", format="NETCDF4") as nc:
+        nc.createDimension("time", None)
+        tv = nc.createVariable("time", "f8", ("time",))
+        tv.units, tv.long_name = "s", "time"
+        tv[:] = t
+        _labels(nc, "mode", ["heave", "pitch"])
+        _var(nc, "modal_coordinate", ("time", "mode"), "SI", "modal coordinate", np.zeros((41, 2)))
+        _labels(nc, "sensor", ["F2", "F1", "P1"])
+        kind = nc.createVariable("sensor_kind", str, ("sensor",))
+        for k, text in enumerate(["force", "force", "pressure"]):
+            kind[k] = text
+        _var(nc, "sensor_x", ("sensor",), "m", "sensor x", [4.2, 4.0, 4.1])
+        _var(nc, "sensor_girth", ("sensor",), "m", "girth", [0.2, 0.3, 0.25])
+        for part in ("", "_impact", "_added_mass", "_hydrostatic"):
+            _var(nc, "sensor_force" + part, ("time", "sensor"), "N", "force", force)
+            _var(nc, "sensor_pressure" + part, ("time", "sensor"), "Pa", "pressure", pressure)
+        _var(nc, "sensor_peak_mean3", ("sensor",), "N or Pa", "peak mean", [2.0, 1.0, 1e3])
+        _var(nc, "sensor_peak_mean3_impact", ("sensor",), "N or Pa", "peak mean, impact", [1.5, 0.8, 9e2])
+        nc.case_kind = "hydroelastic"
+    figs, _ = _figures(path)
+    forces = _data_axes(figs["sensor_force"])
+    assert len(forces) == 2  # the two force panels, ordered by x
+    assert [ax.get_title(loc="left") for ax in forces] == ["F1 at x = 4 m", "F2 at x = 4.2 m"]
+    assert [line.get_label() for line in forces[0].lines] == ["GWM (total)", "GWM (impact)"]
+    assert all(_units_on(ax) == {"N"} for ax in forces)
+    pressures = _data_axes(figs["sensor_pressure"])
+    assert len(pressures) == 1 and _units_on(pressures[0]) == {"Pa"}
+    bars = _data_axes(figs["sensor_peak_mean3"])
+    assert [_units_on(ax) for ax in bars] == [{"N"}, {"Pa"}]  # one unit per axis
+    heights = [p.get_height() for p in bars[0].patches]
+    assert heights == [1.0, 2.0, 0.8, 1.5]  # total then impact, sensors ordered by x
+    # not drawn again by the generic plots
+    assert not any(name.startswith("sensor_") and name not in ("sensor_force", "sensor_pressure",
+                                                               "sensor_peak_mean3") for name in figs)
+
+
 def test_plot_results_writes_pngs_and_main_passes_the_flag(tmp_path):
     path = tmp_path / "results.nc"
     _write_radiation(path, attrs={"displacement_mass": "826.7"})

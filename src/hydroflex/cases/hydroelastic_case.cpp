@@ -127,11 +127,12 @@ std::vector<slamming::ShipSensor> read_sensors(io::CaseNode& root) {
     slamming::ShipSensor sensor;
     sensor.name = item.required_text("name");
     const auto p = item.number_list("position", io::NumberRange::any(), 3, true);
-    if (p.size() == 3)
+    if (p.size() == 3) {
       sensor.position = Vec3(p[0], p[1], p[2]);
-    else if (!p.empty())
+    } else if (!p.empty()) {
       item.problem("position",
                    fmt::format("expected [x, y, z] (m, hull file frame), found {} numbers", p.size()));
+    }
     if (item.has("size") && item.has("area")) item.problem("area", "expected `size` or `area`, not both");
     if (item.has("size")) {
       const auto size = item.number_list("size", io::NumberRange::positive(), 2, true);
@@ -824,11 +825,12 @@ std::unique_ptr<PreparedRun> prepare_hydroelastic(io::CaseDocument& doc, io::Cas
   }
   if (root.has("sensors")) {
     auto sensors = read_sensors(root);
-    if (!(in.slamming && in.slamming->active()))
+    if (!(in.slamming && in.slamming->active())) {
       root.problem("sensors",
                    "expected a `slamming:` block: the sensors read the GWM pressure of its sections");
-    else
+    } else {
       in.slamming->options.sensors = std::move(sensors);
+    }
   }
   if (auto coupling = root.optional_section("coupling")) {
     in.coupling_iterations = static_cast<int>(coupling->number(
