@@ -670,6 +670,15 @@ class HydroelasticRun final : public PreparedRun {
           fmt::format("slamming: {} GWM sections x {} contact points (tables preprocessed once{})", sections,
                       input_.slamming->options.table.num_contact_points,
                       input_.slamming->options.cache_directory.empty() ? "" : ", cached on disk"));
+      const auto& sensors = input_.slamming->options.sensors;
+      if (!sensors.empty()) {
+        const auto panels = std::count_if(sensors.begin(), sensors.end(),
+                                          [](const slamming::ShipSensor& s) { return s.is_force_sensor(); });
+        lines.push_back(
+            fmt::format("sensors: {} force panels, {} pressure gauges (placed on the sections "
+                        "when the run starts)",
+                        panels, static_cast<std::ptrdiff_t>(sensors.size()) - panels));
+      }
     }
     // The dense operators of one parity group: the memory problem's LU and its Dirichlet-to-Neumann
     // matrix, the local problem's LU (8 bytes a number); twice with split_whipping.

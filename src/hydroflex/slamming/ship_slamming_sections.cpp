@@ -444,6 +444,10 @@ ShipSlammingSections::ShipSlammingSections(const geometry::HullMesh& hull,
     contours.push_back(s->contour);
     sections_.push_back(std::move(*s));
   }
+  // Bad sensors are reported before the tables are built (the costly part).
+  std::vector<std::vector<PressureSensor>> pressure_sensors;
+  std::vector<std::vector<ForceSensor>> force_sensors;
+  place_sensors(hull, pressure_sensors, force_sensors);
   std::vector<std::string> failures;
   auto tables =
       preprocess_tables(contours, options_.table, options_.cache_directory, &preprocessing_, &failures);
@@ -493,9 +497,8 @@ ShipSlammingSections::ShipSlammingSections(const geometry::HullMesh& hull,
   }
   // Start from the calm-water position: the first entry of an immersed section starts at its
   // draught (offset rule with A = −z_k0), not at A = 0.
-  std::vector<std::vector<PressureSensor>> pressure_sensors;
-  std::vector<std::vector<ForceSensor>> force_sensors;
-  place_sensors(hull, pressure_sensors, force_sensors);
+  // A retried section has a coarser contour: its sensors' girths are found on it again.
+  if (preprocessing_.retried > 0) place_sensors(hull, pressure_sensors, force_sensors);
   slamming_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     slamming_.emplace_back(tables[i], options_.density, options_.gravity, std::move(pressure_sensors[i]),

@@ -243,7 +243,9 @@ class ShipSlammingSections {
   /// whose table fails (the Schwarz–Christoffel map of a many-vertex contour) is simplified again
   /// with the tolerance doubled, up to kTableRetries times, each warned; then core::NumericalError.
   /// Each section starts in the calm-water position (last committed penetration −z_k0), so that
-  /// the first entry of an immersed section starts at its draught (offset rule).
+  /// the first entry of an immersed section starts at its draught (offset rule). Bad sensors
+  /// (keys "sensors[i].name", ".position", ".size"; theory §10.5) are reported before the tables
+  /// are built.
   static constexpr int kTableRetries = 3;
   ShipSlammingSections(const geometry::HullMesh& hull, const ShipSlammingSectionsOptions& options);
 
