@@ -22,6 +22,7 @@
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/core/run_summary.hpp"
+#include "hydroflex/core/state_buffer.hpp"
 #include "hydroflex/hydroelastic/modal_ship.hpp"
 #include "hydroflex/hydroelastic/modal_slamming.hpp"
 #include "hydroflex/io/results_writer.hpp"
@@ -201,6 +202,19 @@ class SensorOutput {
     impact_history_.resize(sensors_.size());
   }
 
+  /// A resumed run: the peak series of the `steps` records loaded from the earlier results.nc.
+  void reload(const io::ResultsWriter& writer, std::size_t steps) {
+    for (std::size_t k = 0; k < sensors_.size(); ++k) {
+      const bool force = sensors_[k].is_force_sensor();
+      history_[k].clear();
+      impact_history_[k].clear();
+      for (std::size_t step = 0; step < steps; ++step) {
+        history_[k].push_back(writer.recorded_value(force ? force_[0] : pressure_[0], step, k));
+        impact_history_[k].push_back(writer.recorded_value(force ? force_[1] : pressure_[1], step, k));
+      }
+    }
+  }
+
   void record(io::ResultsWriter& writer, const slamming::ShipSensorLoads& l) {
     const std::array<const std::vector<double>*, 4> p{&l.pressure, &l.pressure_impact, &l.pressure_added_mass,
                                                       &l.pressure_hydrostatic};
@@ -353,7 +367,8 @@ class HydroelasticRun final : public PreparedRun {
     io::ResultsWriter writer(
         context.output_directory,
         {"hydroelastic", input_.case_file, input_.case_text,
-         "hydroelastic: flexible ship, Rankine flow and hull-girder modes", input_files()});
+         "hydroelastic: flexible ship, Rankine flow and hull-girder modes", input_files()},
+        {.resume = context.resume});
     std::vector<std::string> names;
     names.reserve(modes.size());
     for (const auto& mode : modes) names.push_back(mode.name());
@@ -514,6 +529,34 @@ class HydroelasticRun final : public PreparedRun {
           slam->compute(0.0, ship->state().displacement, ship->state().velocity, ship->state().acceleration);
     }
     const double ramp_time = input_.waves ? input_.waves->ramp_periods * 2.0 * core::kPi / encounter : 0.0;
+    // The checkpoint: the summary's running values, then each steppable part's committed state.
+    constexpr double kCheckpointVersion = 1.0;
+    const auto checkpoint = [&]() {
+      core::StateWriter out;
+      out.put(kCheckpointVersion);
+      out.put(vbm_max);
+      out.put(vbm_min);
+      out.put(iterations_max);
+      out.put(unconverged);
+      ship->append_state(out);
+      if (unslammed) unslammed->append_state(out);
+      if (slam) slam->append_state(out);
+      return out.release();
+    };
+    const auto restore = [&](const std::vector<double>& state) {
+      core::StateReader in(state, writer.path().string());
+      if (in.get() != kCheckpointVersion)
+        throw core::InputError(writer.path().string(), 0, "checkpoint",
+                               "expected a hydroelastic checkpoint of this version: run without --resume");
+      vbm_max = in.get();
+      vbm_min = in.get();
+      iterations_max = static_cast<int>(in.get());
+      unconverged = static_cast<int>(in.get());
+      ship->restore_state(in);
+      if (unslammed) unslammed->restore_state(in);
+      if (slam) slam->restore_state(in);
+      in.finish();
+    };
     const auto record = [&](const hydroelastic::ModalShip::State& s) {
       writer.begin_step(s.time);
       writer.set(id_q, std::span<const double>(s.displacement.data(), static_cast<std::size_t>(n)));
@@ -570,11 +613,32 @@ class HydroelasticRun final : public PreparedRun {
         writer.set(*id_vbm_free, free);
         writer.set(*id_vbm_whip, whip);
       }
+      // The state after this step, for `run --resume`: built when the record is about to be
+      // flushed (and at t = 0, so that the file always holds one).
+      if (writer.steps() == 0 || writer.flush_due()) writer.set_checkpoint(checkpoint());
       writer.end_step();
     };
-    record(ship->state());
+    // `run --resume`: the records of the earlier results.nc up to its last checkpoint, and the state
+    // there; the loop continues with the next step (bitwise the uninterrupted run).
+    std::size_t first_step = 1;
+    bool resumed = false;
+    if (context.resume) {
+      const std::size_t loaded = writer.resume_from_existing();
+      if (loaded > 0) {
+        if (writer.resumed_checkpoint().empty())
+          throw core::InputError(
+              writer.path().string(), 0, "checkpoint",
+              "expected a checkpoint with the records: run without --resume to start over");
+        restore(writer.resumed_checkpoint());
+        if (sensor_output) sensor_output->reload(writer, loaded);
+        first_step = loaded;
+        resumed = true;
+        spdlog::info("hydroelastic: resumed after step {} (t = {:.4g} s)", loaded - 1, ship->state().time);
+      }
+    }
+    if (!resumed) record(ship->state());
     core::ProgressReporter progress(steps, "hydroelastic");
-    for (std::size_t step = 1; step <= steps; ++step) {
+    for (std::size_t step = first_step; step <= steps; ++step) {
       auto next = ship->compute(slam_load);
       iterations_now = next.iterations;
       iterations_max = std::max(iterations_max, next.iterations);
@@ -637,6 +701,7 @@ class HydroelasticRun final : public PreparedRun {
   void check_inputs() const override {
     (void)float_hull(input_.rankine.hull, input_.rankine.condition, input_.rankine.water);
   }
+  [[nodiscard]] bool can_resume() const override { return true; }
 
   /// The grid and its free-surface stability estimate, the time-step limits of the modes retained
   /// (from the dry frequencies: the wet ones are lower, so the limits are conservative), the slamming

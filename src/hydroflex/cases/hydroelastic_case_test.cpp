@@ -3,16 +3,23 @@
 // hydroelastic_test (library) and docs/validation.md.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "hydroflex/cases/case_kind.hpp"
+#include "hydroflex/cases/killed_run_fixture.hpp"
 #include "hydroflex/core/constants.hpp"
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/io/case_reader.hpp"
@@ -308,6 +315,97 @@ TEST(HydroelasticCase, OnTheContainershipFlareTheImpactPartDominatesTheForcePeak
     ++checked;
   }
   EXPECT_EQ(checked, 4);
+}
+
+/// A slamming run with split_whipping and sensors, long enough to be killed in the middle.
+std::string resumable_case() {
+  return wigley_case(
+      "time: {time_step: 0.0025, duration: 4.0}\n"
+      "waves: {height: 0.1, period: 0.8, heading_deg: 180, ramp_periods: 1}\n"
+      "slamming: {sections: 11, x_range: [0.25, 0.48], contact_points: 40}\n"
+      "split_whipping: true\n"
+      "sensors:\n  - {name: P1, position: " +
+      wigley_point(0.40, -0.035) + "}\n");
+}
+
+// Not a test by itself: the run that KilledRunResumesToTheUninterruptedResults starts in a fresh
+// process (exec of this program, so that no OpenMP thread pool crosses a fork) and kills.
+TEST(HydroelasticCase, DISABLED_RunToBeKilled) {
+  const char* dir = std::getenv("HYDROFLEX_KILLED_RUN_DIR");
+  ASSERT_NE(dir, nullptr);
+  auto doc = io::CaseDocument::parse(resumable_case(), "hydroelastic.yaml", HYDROFLEX_TEST_BINARY_DIR);
+  auto prepared = prepare_case(doc);
+  (void)prepared->run(RunContext{dir, 0, core::Verbosity::quiet, "hydroelastic.yaml"});
+}
+
+// A coupled run killed (SIGKILL) in the middle and continued with `run --resume` from its last
+// checkpoint (free surface, structure, slamming events, the ship without slamming) ends with
+// results.nc bitwise equal to an uninterrupted run's; a changed case is refused with its key.
+TEST(HydroelasticCase, KilledRunResumesToTheUninterruptedResults) {
+  const std::string text = resumable_case();
+  const auto base = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR);
+  const auto killed_dir = base / "hydroelastic_killed";
+  const auto whole_dir = base / "hydroelastic_whole";
+  std::filesystem::remove_all(killed_dir);
+  std::filesystem::remove_all(whole_dir);
+  setenv("HYDROFLEX_FLUSH_INTERVAL_S", "0.01", 1);
+  setenv("HYDROFLEX_KILLED_RUN_DIR", killed_dir.c_str(), 1);
+  // Killed at a random step between 100 and 600 of the 1 600.
+  ASSERT_TRUE(kill_run_at_random_step("hydroelastic_case_test", "HydroelasticCase.DISABLED_RunToBeKilled",
+                                      killed_dir, 100, 600))
+      << "the run ended before the kill: make it longer";
+  std::size_t killed_steps = 0;
+  {
+    io::ResultsFile killed(killed_dir / "results.nc");
+    ASSERT_EQ(killed.global_attribute("status"), "incomplete");
+    killed_steps = killed.dimension("time");
+  }
+  const auto run = [&](const std::filesystem::path& dir, bool resume, const std::string& case_text) {
+    auto doc = io::CaseDocument::parse(case_text, "hydroelastic.yaml", HYDROFLEX_TEST_BINARY_DIR);
+    auto prepared = prepare_case(doc);
+    RunContext context{dir, 0, core::Verbosity::quiet, "hydroelastic.yaml"};
+    context.resume = resume;
+    return prepared->run(context);
+  };
+  std::string changed = text;
+  changed.replace(changed.find("height: 0.1,"), 12, "height: 0.09,");
+  try {
+    (void)run(killed_dir, true, changed);
+    ADD_FAILURE() << "a changed case was resumed";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.problems().front().key_path, "waves.height");
+  }
+  const auto resumed = run(killed_dir, true, text);
+  const auto whole = run(whole_dir, false, text);
+  unsetenv("HYDROFLEX_FLUSH_INTERVAL_S");
+  io::ResultsFile a(killed_dir / "results.nc");
+  io::ResultsFile b(whole_dir / "results.nc");
+  EXPECT_EQ(a.global_attribute("status"), "complete");
+  EXPECT_GT(a.global_number("resumed_at_step"), 0.0);
+  for (const char* name :
+       {"time", "modal_coordinate", "modal_velocity", "vertical_bending_moment", "vertical_shear_force",
+        "vertical_bending_moment_without_slamming", "whipping_vertical_bending_moment", "slamming_force",
+        "slamming_force_impact", "section_penetration", "modal_slamming_force", "sensor_pressure",
+        "sensor_peak_mean3", "motion_heave", "motion_pitch", "wave_elevation"}) {
+    const auto x = a.values(name);
+    const auto y = b.values(name);
+    ASSERT_EQ(x.size(), y.size()) << name;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      ASSERT_TRUE(x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i])))
+          << name << "[" << i << "] after resuming at step " << killed_steps;
+    }
+  }
+  // The summary's running values (restored from the checkpoint) agree too.
+  const auto peaks = [](const core::RunSummary& summary) {
+    std::string found;
+    for (const auto& note : summary.notes) {
+      if (note.rfind("VBM at", 0) == 0 || note.rfind("sensor peaks", 0) == 0 ||
+          note.rfind("coupling", 0) == 0)
+        found += note + "\n";
+    }
+    return found;
+  };
+  EXPECT_EQ(peaks(resumed), peaks(whole));
 }
 
 TEST(HydroelasticCase, BadInputNamesTheKey) {

@@ -3,19 +3,14 @@
 #include "hydroflex/cases/water_entry_case.hpp"
 
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <string>
-#include <thread>
 
+#include "hydroflex/cases/killed_run_fixture.hpp"
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/io/results_writer.hpp"
 
@@ -152,26 +147,10 @@ TEST(WaterEntryCase, KilledRunResumesToTheUninterruptedResults) {
   std::filesystem::remove_all(whole_dir);
   setenv("HYDROFLEX_FLUSH_INTERVAL_S", "0.01", 1);
   setenv("HYDROFLEX_KILLED_RUN_DIR", killed_dir.c_str(), 1);
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    execl("/proc/self/exe", "water_entry_case_test", "--gtest_also_run_disabled_tests",
-          "--gtest_filter=WaterEntryCase.DISABLED_RunToBeKilled", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Kill at a random step between 1 000 and 20 000 of the 30 000 (polling the flushed file).
-  std::mt19937 random(static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
-  const auto target = static_cast<std::size_t>(std::uniform_int_distribution<int>(1000, 20000)(random));
-  for (int poll = 0; poll < 3000; ++poll) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    try {
-      if (io::ResultsFile(killed_dir / "results.nc").dimension("time") >= target) break;
-    } catch (const core::Error&) {  // not written yet, or no time dimension yet
-    }
-  }
-  kill(child, SIGKILL);
-  int status = 0;
-  waitpid(child, &status, 0);
+  // Killed at a random step between 1 000 and 20 000 of the 30 000.
+  ASSERT_TRUE(kill_run_at_random_step("water_entry_case_test", "WaterEntryCase.DISABLED_RunToBeKilled",
+                                      killed_dir, 1000, 20000, 5, 15.0))
+      << "the run ended before the kill: make it longer";
   const auto run = [&](const std::filesystem::path& dir, bool resume, const std::string& case_text) {
     auto doc = io::CaseDocument::parse(case_text, "case.yaml", kOut);
     auto prepared = prepare_case(doc);
@@ -180,7 +159,7 @@ TEST(WaterEntryCase, KilledRunResumesToTheUninterruptedResults) {
     context.resume = resume;
     return prepared->run(context);
   };
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before the kill: make it longer";
+
   std::size_t killed_steps = 0;
   {
     io::ResultsFile killed(killed_dir / "results.nc");

@@ -241,6 +241,27 @@ void ModalShip::commit(Step step) {
   state_ = std::move(step.state);
 }
 
+void ModalShip::append_state(core::StateWriter& out) const {
+  out.put(state_.time);
+  out.put(state_.displacement);
+  out.put(state_.velocity);
+  out.put(state_.acceleration);
+  out.put(state_.load_force);
+  flow_->append_state(out);
+}
+
+void ModalShip::restore_state(core::StateReader& in) {
+  const Eigen::Index n = flow_->num_modes();
+  State s;
+  s.time = in.get();
+  s.displacement = in.get_vector(n);
+  s.velocity = in.get_vector(n);
+  s.acceleration = in.get_vector(n);
+  s.load_force = in.get_vector(static_cast<Eigen::Index>(cut_modes_.size()));
+  flow_->restore_state(in);
+  state_ = std::move(s);
+}
+
 double ModalShip::mode_deflection(std::size_t mode, double x) const {
   return modes()[mode].displacement(Vec3(x, 0.0, 0.0)).z();
 }

@@ -108,6 +108,10 @@ class ModalShip {
   [[nodiscard]] Step compute(const ModalLoad& external = {}) const;
   void commit(Step step);
   [[nodiscard]] const State& state() const { return state_; }
+  /// The committed state (structure and flow) appended to `out`; restore_state() continues from it
+  /// after start() with the same frequency (core::InputError "checkpoint" when it does not fit).
+  void append_state(core::StateWriter& out) const;
+  void restore_state(core::StateReader& in);
 
   /// Vertical displacement of mode k per unit coordinate at x on the centreline (rigid heave 1,
   /// pitch −x, surge 0; elastic: the beam's w) and its slope and curvature along x.

@@ -97,4 +97,30 @@ ModalSlamming::Result ModalSlamming::compute(double time, const VectorX& q, cons
 
 void ModalSlamming::commit(const Result& result) { sections_->commit(result.states); }
 
+void ModalSlamming::append_state(core::StateWriter& out) const {
+  const auto events = sections_->event_states();
+  out.put(static_cast<double>(events.size()));
+  for (const auto& e : events) {
+    out.put_bool(e.active);
+    out.put_bool(e.separated);
+    out.put(e.start_penetration);
+    out.put(e.previous_penetration);
+  }
+}
+
+void ModalSlamming::restore_state(core::StateReader& in) {
+  if (in.get() != static_cast<double>(sections_->num_sections()))
+    throw core::InputError("", 0, "checkpoint",
+                           "expected the checkpoint of this run's slamming sections (another number of "
+                           "sections): run without --resume to start over");
+  std::vector<slamming::SlammingSection::EventState> events(sections_->num_sections());
+  for (auto& e : events) {
+    e.active = in.get_bool();
+    e.separated = in.get_bool();
+    e.start_penetration = in.get();
+    e.previous_penetration = in.get();
+  }
+  sections_->restore(events);
+}
+
 }  // namespace hydroflex::hydroelastic

@@ -15,6 +15,7 @@
 #include <memory>
 #include <vector>
 
+#include "hydroflex/core/state_buffer.hpp"
 #include "hydroflex/hydroelastic/modal_ship.hpp"
 #include "hydroflex/slamming/ship_slamming_sections.hpp"
 #include "hydroflex/waves/incident_wave.hpp"
@@ -40,6 +41,9 @@ class ModalSlamming {
   [[nodiscard]] Result compute(double time, const core::VectorX& q, const core::VectorX& v,
                                const core::VectorX& a) const;
   void commit(const Result& result);
+  /// The sections' event states appended to `out` (the checkpoint), and their restore.
+  void append_state(core::StateWriter& out) const;
+  void restore_state(core::StateReader& in);
 
   [[nodiscard]] const slamming::ShipSlammingSections& sections() const { return *sections_; }
   /// Q = projection · f: modes × sections.

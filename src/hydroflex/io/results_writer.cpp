@@ -441,9 +441,13 @@ void ResultsWriter::end_record() {
   }
   ++record.total;
   write_csv_row(open_record_, record.total - 1 - record.base);
+  if (flush_due()) flush();
+}
+
+bool ResultsWriter::flush_due() const {
   const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count();
   // Never spend more than ~20 % of the wall time on flushes, however slow the disk.
-  if (since >= std::max(options_.flush_interval_s, 5.0 * last_write_seconds_)) flush();
+  return since >= std::max(options_.flush_interval_s, 5.0 * last_write_seconds_);
 }
 
 void ResultsWriter::write_csv_row(std::size_t record_id, std::size_t position) {

@@ -140,6 +140,10 @@ class ResultsWriter {
   /// written with the records at every flush (attributes `checkpoint`, NC_DOUBLE array, and
   /// `checkpoint_step`), so results.nc always holds a state that matches its last steps.
   void set_checkpoint(std::vector<double> state);
+  /// Whether the record being written will be flushed when it ends (the flush interval has passed):
+  /// a large checkpoint need only be built then (the file keeps the last one set, and a resumed run
+  /// drops the steps written after it).
+  [[nodiscard]] bool flush_due() const;
 
   /// Resume an interrupted run: after every dimension and series is defined and before the first
   /// step, load the records of an earlier results.nc with the same variables and status

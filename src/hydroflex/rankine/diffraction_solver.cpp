@@ -676,6 +676,12 @@ void ParityGroupFlow::commit(Step step) {
   impl_->marcher->commit(std::move(step.free_surface));
 }
 
+const FreeSurfaceState& ParityGroupFlow::free_surface_state() const { return impl_->marcher->state(); }
+
+void ParityGroupFlow::restore_free_surface(FreeSurfaceState state) {
+  impl_->marcher->restore(std::move(state));
+}
+
 void ParityGroupFlow::step(const VectorX& velocity, const VectorX& displacement) {
   commit(compute(velocity, displacement));
 }

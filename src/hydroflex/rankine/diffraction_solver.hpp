@@ -170,6 +170,10 @@ class ParityGroupFlow {
   /// Pure. Throws core::NumericalError when the free surface has blown up (growth detector).
   [[nodiscard]] Step compute(const VectorX& velocity, const VectorX& displacement = VectorX()) const;
   void commit(Step step);
+  /// The committed free-surface state (the checkpoint of a resumable run) and its restore; start()
+  /// the same frequency first.
+  [[nodiscard]] const FreeSurfaceState& free_surface_state() const;
+  void restore_free_surface(FreeSurfaceState state);
   /// commit(compute(velocity, displacement)).
   void step(const VectorX& velocity, const VectorX& displacement = VectorX());
 

@@ -2,6 +2,8 @@
 /// Leap-frog form of the emplicit Euler scheme with beach, and its stability limit.
 #include "hydroflex/rankine/free_surface_marcher.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/SparseLU>
 #include <cmath>
 #include <string>
@@ -132,6 +134,16 @@ FreeSurfaceMarcher::FreeSurfaceMarcher(const BoundaryProblem& problem, FreeSurfa
                      "vertical strain of " << terms->vertical_strain.size() << " panels");
     speed_ = std::move(terms);
   }
+}
+
+void FreeSurfaceMarcher::restore(FreeSurfaceState state) {
+  if (state.elevation.size() != nu_.size() || state.potential.size() != nu_.size() ||
+      state.previous_potential.size() != nu_.size() || state.step < 0)
+    throw core::InputError("", 0, "checkpoint",
+                           fmt::format("expected a free-surface state of {} panels, found {}: run without "
+                                       "--resume to start over",
+                                       nu_.size(), state.elevation.size()));
+  state_ = std::move(state);
 }
 
 void FreeSurfaceMarcher::initialize(const VectorX& elevation, const VectorX& potential) {

@@ -113,6 +113,9 @@ class FreeSurfaceMarcher {
                                          const VectorX& dynamic_source) const;
   /// Accept a computed step.
   void commit(FreeSurfaceState state);
+  /// Continue from a committed state of this marcher (a checkpoint): throws core::InputError
+  /// (key "checkpoint") when its sizes do not fit the free surface.
+  void restore(FreeSurfaceState state);
 
   [[nodiscard]] const FreeSurfaceState& state() const { return state_; }
   [[nodiscard]] double time() const { return static_cast<double>(state_.step) * options_.time_step; }

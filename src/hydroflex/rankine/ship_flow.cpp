@@ -3,6 +3,7 @@
 #include "hydroflex/rankine/ship_flow.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <utility>
 
@@ -146,6 +147,37 @@ ShipFlow::Step ShipFlow::compute(const VectorX& velocity, const VectorX& displac
   gather(froude_krylov, step.froude_krylov_force, unused);
   step.time = static_cast<double>(step_index() + 1) * time_step_;
   return step;
+}
+
+void ShipFlow::append_state(core::StateWriter& out) const {
+  out.put(static_cast<double>(flows_.size()));
+  for (const auto& flow : flows_) {
+    const FreeSurfaceState& s = flow->free_surface_state();
+    out.put(static_cast<double>(s.step));
+    out.put(s.elevation);
+    out.put(s.potential);
+    out.put(s.previous_potential);
+  }
+}
+
+void ShipFlow::restore_state(core::StateReader& in) {
+  if (in.get() != static_cast<double>(flows_.size()))
+    throw core::InputError(
+        "", 0, "checkpoint",
+        "expected the checkpoint of this run's flow (another number of parity groups): run "
+        "without --resume to start over");
+  for (auto& flow : flows_) {
+    FreeSurfaceState s;
+    const double step = in.get();
+    const Eigen::Index n = flow->free_surface_state().elevation.size();
+    s.elevation = in.get_vector(n);
+    s.potential = in.get_vector(n);
+    s.previous_potential = in.get_vector(n);
+    if (!(step >= 0.0) || step != std::floor(step) || step > 1e15)
+      throw core::InputError("", 0, "checkpoint", "expected a step index in the flow's checkpoint");
+    s.step = static_cast<long long>(step);
+    flow->restore_free_surface(std::move(s));
+  }
 }
 
 void ShipFlow::commit(Step step) {

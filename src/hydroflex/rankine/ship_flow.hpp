@@ -18,6 +18,7 @@
 #include <memory>
 #include <vector>
 
+#include "hydroflex/core/state_buffer.hpp"
 #include "hydroflex/rankine/diffraction_solver.hpp"
 
 namespace hydroflex::rankine {
@@ -62,6 +63,10 @@ class ShipFlow {
   /// q̇ and q of every mode at t_{n+½} (empty velocity: fixed body; empty displacement: 0). Pure.
   [[nodiscard]] Step compute(const VectorX& velocity, const VectorX& displacement = VectorX()) const;
   void commit(Step step);
+  /// The committed state (every group's free surface and step) appended to `out`, and its restore
+  /// after start() of the same frequency (core::InputError "checkpoint" when it does not fit).
+  void append_state(core::StateWriter& out) const;
+  void restore_state(core::StateReader& in);
 
   /// Modes × modes (zero across parity groups).
   [[nodiscard]] const MatrixX& added_mass_infinite() const { return added_mass_infinite_; }

@@ -701,6 +701,18 @@ void ShipSlammingSections::commit(const std::vector<SectionState>& states) {
   for (std::size_t i = 0; i < states.size(); ++i) slamming_[i].commit(states[i]);
 }
 
+std::vector<SlammingSection::EventState> ShipSlammingSections::event_states() const {
+  std::vector<SlammingSection::EventState> events;
+  events.reserve(slamming_.size());
+  for (const auto& s : slamming_) events.push_back(s.event_state());
+  return events;
+}
+
+void ShipSlammingSections::restore(const std::vector<SlammingSection::EventState>& events) {
+  check_size(events.size(), "section event states");
+  for (std::size_t i = 0; i < events.size(); ++i) slamming_[i].restore(events[i]);
+}
+
 std::vector<double> project_on_nodes(const std::vector<std::array<double, 2>>& strips,
                                      const std::vector<double>& sectional_force,
                                      const std::vector<double>& node_x) {

@@ -268,6 +268,9 @@ class ShipSlammingSections {
   void compute(const std::vector<SectionState>& states, ShipSlammingLoads& loads) const;
   /// Accepts a converged step (event start, end, separation of each section).
   void commit(const std::vector<SectionState>& states);
+  /// The sections' event states (the checkpoint of a resumable run), and their restore.
+  [[nodiscard]] std::vector<SlammingSection::EventState> event_states() const;
+  void restore(const std::vector<SlammingSection::EventState>& events);
 
  private:
   void check_size(std::size_t n, const char* what) const;
