@@ -382,19 +382,13 @@ TEST(HydroelasticCase, KilledRunResumesToTheUninterruptedResults) {
   io::ResultsFile b(whole_dir / "results.nc");
   EXPECT_EQ(a.global_attribute("status"), "complete");
   EXPECT_GT(a.global_number("resumed_at_step"), 0.0);
-  for (const char* name :
-       {"time", "modal_coordinate", "modal_velocity", "vertical_bending_moment", "vertical_shear_force",
-        "vertical_bending_moment_without_slamming", "whipping_vertical_bending_moment", "slamming_force",
-        "slamming_force_impact", "section_penetration", "modal_slamming_force", "sensor_pressure",
-        "sensor_peak_mean3", "motion_heave", "motion_pitch", "wave_elevation"}) {
-    const auto x = a.values(name);
-    const auto y = b.values(name);
-    ASSERT_EQ(x.size(), y.size()) << name;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      ASSERT_TRUE(x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i])))
-          << name << "[" << i << "] after resuming at step " << killed_steps;
-    }
-  }
+  expect_bitwise_equal(
+      a, b,
+      {"time", "modal_coordinate", "modal_velocity", "vertical_bending_moment", "vertical_shear_force",
+       "vertical_bending_moment_without_slamming", "whipping_vertical_bending_moment", "slamming_force",
+       "slamming_force_impact", "section_penetration", "modal_slamming_force", "sensor_pressure",
+       "sensor_peak_mean3", "motion_heave", "motion_pitch", "wave_elevation"},
+      killed_steps);
   // The summary's running values (restored from the checkpoint) agree too.
   const auto peaks = [](const core::RunSummary& summary) {
     std::string found;

@@ -186,16 +186,10 @@ TEST(WaterEntryCase, KilledRunResumesToTheUninterruptedResults) {
   if (killed_steps > 0) {
     EXPECT_GT(a.global_number("resumed_at_step"), 0.0);
   }
-  for (const char* name : {"time", "penetration", "entry_velocity", "entry_acceleration", "wetted_half_width",
-                           "vertical_force", "added_mass", "max_pressure", "sensor_pressure"}) {
-    const auto x = a.values(name);
-    const auto y = b.values(name);
-    ASSERT_EQ(x.size(), y.size()) << name;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      ASSERT_TRUE(x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i])))
-          << name << "[" << i << "] after resuming at step " << killed_steps;
-    }
-  }
+  expect_bitwise_equal(a, b,
+                       {"time", "penetration", "entry_velocity", "entry_acceleration", "wetted_half_width",
+                        "vertical_force", "added_mass", "max_pressure", "sensor_pressure"},
+                       killed_steps);
   // The summary's peaks (restored from the checkpoint) agree too.
   const auto peaks = [](const core::RunSummary& summary) {
     std::string found;
