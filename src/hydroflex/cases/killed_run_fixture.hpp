@@ -24,9 +24,10 @@ namespace hydroflex::cases {
 
 /// Starts `program --gtest_also_run_disabled_tests --gtest_filter=<test>`, polls
 /// `directory`/results.nc every `poll_ms` and kills the process once its time dimension reaches a
-/// random step in [first, last] (or after `timeout_s`). A run that ends on its own before (the poll
-/// missed the target while the file was being written) is started again in an emptied `directory`,
-/// up to `attempts` times. Returns whether a run died of the signal.
+/// random step in [first, last] (or after `timeout_s`). A run that ends on its own before, or is
+/// killed only after writing its final file (the poll missed the target while the file was being
+/// written), is started again in an emptied `directory`, up to `attempts` times. Returns whether a
+/// run died of the signal in the middle.
 inline bool kill_run_at_random_step(const char* program, const std::string& test,
                                     const std::filesystem::path& directory, int first, int last,
                                     int poll_ms = 2, double timeout_s = 60.0, int attempts = 3) {
@@ -53,7 +54,13 @@ inline bool kill_run_at_random_step(const char* program, const std::string& test
     kill(child, SIGKILL);
     int status = 0;
     waitpid(child, &status, 0);
-    if (WIFSIGNALED(status)) return true;
+    if (!WIFSIGNALED(status)) continue;
+    // Killed after its last step was written (the file already says "complete"): no test either.
+    try {
+      if (io::ResultsFile(directory / "results.nc").global_attribute("status") == "complete") continue;
+    } catch (const core::Error&) {  // killed before the first flush: an incomplete run
+    }
+    return true;
   }
   return false;
 }
