@@ -5,19 +5,25 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/geometry/hydrostatics.hpp"
 #include "hydroflex/geometry/wigley_hull.hpp"
 #include "hydroflex/hydroelastic/generalized_restoring.hpp"
 #include "hydroflex/hydroelastic/girder_modes.hpp"
+#include "hydroflex/hydroelastic/modal_nonlinear_loads.hpp"
 #include "hydroflex/hydroelastic/modal_ship.hpp"
 #include "hydroflex/rankine/hemisphere_mesh.hpp"
 #include "hydroflex/rankine/motion_solver.hpp"
 #include "hydroflex/rankine/ship_mesh.hpp"
+#include "hydroflex/waves/airy_wave.hpp"
+#include "hydroflex/waves/ramped_wave.hpp"
 
 namespace hydroflex::hydroelastic {
 namespace {
@@ -274,6 +280,199 @@ TEST(ModalShip, BadInputIsAnInputError) {
   options.elastic_modes = 1;
   options.rigid_dofs = {rankine::RigidDof::roll};
   EXPECT_THROW(ModalShip(mesh.body, mesh.free_surface, flow, beam, dry, options), core::InputError);
+}
+
+// ---- Weakly nonlinear FK and restoring on the deformed hull (modal_nonlinear_loads.hpp) ----
+
+/// The box |x| ≤ L/2, |y| ≤ B/2, −T ≤ z ≤ D − T up to its deck (n_x × n_y × n_z panels per side, a
+/// vertex row on z = 0) and its mean wetted half (y ≥ 0, z ≤ 0, no lid) as Rankine panels.
+struct BoxHull {
+  geometry::HullMesh to_deck;
+  std::vector<rankine::Panel> mean_wetted_half;
+};
+BoxHull box_hull(double L, double B, double T, std::size_t n) {
+  BoxHull b;
+  b.to_deck = geometry::make_box(Vec3(-0.5 * L, -0.5 * B, -T), Vec3(0.5 * L, 0.5 * B, T), 4 * n, n, n);
+  for (const auto& p : rankine::rankine_panels(geometry::make_box(
+           Vec3(-0.5 * L, 0.0, -T), Vec3(0.5 * L, 0.5 * B, 0.0), 4 * n, n / 2, n / 2, true))) {
+    if (!(p.centroid.z() > -1e-12 && p.normal.z() < -0.5)) b.mean_wetted_half.push_back(p);
+  }
+  return b;
+}
+
+// The generalised hydrostatic force of a small displacement of each mode (rigid heave and pitch,
+// the 2- and 3-node modes of a uniform beam) on a floating box, −∂G_j/∂q_k by central differences
+// of the nonlinear integral on the moved mesh, against the linear generalised restoring C_jk of the
+// mean wetted surface (generalized_restoring.hpp), on the modes and on the cut modes at midship.
+// Both are discretisations of the same derivative (moved flat panels with a 3-point rule; one point
+// per mean panel): their difference must fall at second order in the panel size.
+TEST(ModalNonlinearLoads, SmallDeflectionsGiveTheLinearGeneralisedRestoring) {
+  const double L = 1.0, B = 0.2, T = 0.05;
+  const auto beam = uniform_beam(-0.5 * L, L, kRho * L * B * T, -0.2 * T, 4.0, 16);
+  const auto dry = structure::compute_dry_modes(beam, 10);
+  std::vector<rankine::BodyMode> modes =
+      rankine::rigid_body_modes({rankine::RigidDof::heave, rankine::RigidDof::pitch});
+  for (auto& m : girder_body_modes(beam, dry, vertical_bending_modes(dry, 2))) modes.push_back(std::move(m));
+  const auto cuts = section_cut_modes(0.0, 0.0);
+  const auto masses = beam_mass_points(beam);
+  const auto nm = static_cast<Eigen::Index>(modes.size());
+  std::vector<double> error;
+  for (const std::size_t n : {std::size_t{8}, std::size_t{16}}) {
+    const BoxHull box = box_hull(L, B, T, n);
+    const core::MatrixX c = generalized_restoring(box.mean_wetted_half, modes, masses, kRho, kGravity);
+    const core::MatrixX c_cut =
+        generalized_restoring(box.mean_wetted_half, cuts, modes, masses, kRho, kGravity);
+    const ModalNonlinearLoads loads(box.to_deck, modes, 2, cuts, masses, nullptr, {kRho, kGravity});
+    double worst = 0.0, scale = 0.0;
+    for (Eigen::Index k = 0; k < nm; ++k) {
+      // A displacement of 0.1 % of the draught at the largest point of the mode.
+      double largest = 0.0;
+      for (double x = -0.5 * L; x <= 0.5 * L; x += 0.01 * L)
+        largest = std::max(largest,
+                           std::abs(modes[static_cast<std::size_t>(k)].displacement(Vec3(x, 0.0, 0.0)).z()));
+      const double eps = 1e-3 * T / largest;
+      VectorX q = VectorX::Zero(nm);
+      q[k] = eps;
+      const auto plus = loads.total(0.0, q, true);
+      q[k] = -eps;
+      const auto minus = loads.total(0.0, q, true);
+      const VectorX jacobian = -(plus.modal_force - minus.modal_force) / (2.0 * eps);
+      const VectorX jacobian_cut = -(plus.cut_force - minus.cut_force) / (2.0 * eps);
+      for (Eigen::Index j = 0; j < nm; ++j) {
+        worst = std::max(worst, std::abs(jacobian[j] - c(j, k)) / std::sqrt(std::abs(c(j, j) * c(k, k))));
+        scale = std::max(scale, std::abs(c(j, k)));
+      }
+      for (Eigen::Index j = 0; j < 2; ++j) {
+        const double unit = std::sqrt(std::abs(c_cut(j, 0) * c(0, 0))) + 1e-300;
+        worst = std::max(worst, std::abs(jacobian_cut[j] - c_cut(j, k)) / unit);
+      }
+    }
+    error.push_back(worst);
+    std::printf("box %zu panels across: largest |dG/dq + C| / sqrt(C_jj C_kk) = %.3e\n", n, worst);
+  }
+  const double order = std::log2(error[0] / error[1]);
+  std::printf("observed order %.2f\n", order);
+  EXPECT_GT(order, 1.8);
+  EXPECT_LT(error[1], 1e-2);
+}
+
+/// The flexible Wigley hull of the ring test (dry 2-node 6 Hz, 2 elastic modes, a cut at midship)
+/// with the flow options of `flow` (the mesh's, density and time step set).
+struct FlexibleWigley {
+  rankine::ShipMesh mesh = wigley_mesh();
+  structure::TimoshenkoBeam beam = uniform_beam(-0.5, 1.0, wigley_mass(), 0.0, 6.0);
+  structure::DryModes dry = structure::compute_dry_modes(beam, 10);
+  rankine::WaveRunOptions flow;
+  ModalShipOptions options;
+  FlexibleWigley() : flow(rankine::wave_run_options_from(mesh.options)) {
+    flow.density = kRho;
+    flow.time_step = 0.0025;
+    options.elastic_modes = 2;
+    options.cuts_x = {0.0};
+  }
+  [[nodiscard]] std::unique_ptr<ModalShip> ship() const {
+    return std::make_unique<ModalShip>(mesh.body, mesh.free_surface, flow, beam, dry, options);
+  }
+};
+
+// At rest in calm water the nonlinear loads minus the still water vanish, so the ship stays at rest
+// and its sectional loads stay zero; the still water itself is the hydrostatics of the mesh minus the
+// beam's weight (heave) and the still-water bending moment at the cut (not zero: the buoyancy and
+// the weight are distributed differently).
+TEST(ModalNonlinearLoads, AtRestInCalmWaterTheShipStaysAtRest) {
+  const FlexibleWigley wigley;
+  const auto hull = geometry::WigleyHull::classic(1.0, 0.1, 0.0625, 0.0625).mesh(40, 8, 4);
+  const auto& beam = wigley.beam;
+  auto owned = wigley.ship();
+  ModalShip& ship = *owned;
+  ship.use_nonlinear_loads(hull, nullptr);
+  const auto& still = ship.nonlinear_loads()->still_water();
+  geometry::HydrostaticsInput in;
+  in.density = kRho;
+  const double buoyancy = kGravity * geometry::compute_hydrostatics(hull, in).displacement_mass;
+  EXPECT_NEAR(still.modal_force[0], buoyancy - kGravity * beam.total_mass(), 1e-9 * buoyancy);
+  const double still_bending = std::abs(still.cut_force[1]);
+  EXPECT_GT(still_bending, 1e-4 * buoyancy);
+  ship.start(-1);
+  double q_max = 0.0, vbm_max = 0.0;
+  for (int n = 0; n < 40; ++n) {
+    ship.commit(ship.compute());
+    q_max = std::max(q_max, ship.state().displacement.cwiseAbs().maxCoeff());
+    vbm_max = std::max(vbm_max, std::abs(ship.section_loads(ship.state())[0].vertical_bending_moment));
+  }
+  std::printf("calm water at rest: |q| <= %.3e, |VBM| <= %.3e N m (still-water bending %.3e N m)\n", q_max,
+              vbm_max, still_bending);
+  EXPECT_LT(q_max, 1e-12);
+  EXPECT_LT(vbm_max, 1e-12 * still_bending);
+}
+
+/// Heave, the 2-node coordinate and the midship VBM of the flexible Wigley hull in a head wave λ = L
+/// of steepness H/λ, linear or with the nonlinear loads, over `steps` steps.
+struct WaveRecord {
+  std::vector<double> heave, two_node, vbm;
+};
+WaveRecord wigley_in_waves(double steepness, bool nonlinear, int steps) {
+  FlexibleWigley wigley;
+  const auto hull = geometry::WigleyHull::classic(1.0, 0.1, 0.0625, 0.0625).mesh(40, 8, 4);
+  auto& flow = wigley.flow;
+  flow.amplitude = 0.5 * steepness * 1.0;
+  flow.heading = kPi;
+  const double omega = std::sqrt(2.0 * kPi * kGravity / 1.0);
+  flow.frequencies = {omega};
+  flow.ramp_periods = 1.0;
+  auto owned = wigley.ship();
+  ModalShip& ship = *owned;
+  const waves::AiryWave wave(waves::AiryWaveOptions{flow.amplitude, omega, kPi, 0.0, 0.0, kGravity});
+  const waves::RampedWave ramped(wave, flow.ramp_periods * 2.0 * kPi / omega);
+  if (nonlinear) ship.use_nonlinear_loads(hull, &ramped);
+  ship.start(0);
+  WaveRecord r;
+  for (int n = 0; n < steps; ++n) {
+    ship.commit(ship.compute());
+    r.heave.push_back(ship.state().displacement[0]);
+    r.two_node.push_back(ship.state().displacement[2]);
+    r.vbm.push_back(ship.section_loads(ship.state())[0].vertical_bending_moment);
+  }
+  return r;
+}
+
+/// max |a − b| / max |b|.
+double relative_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0, m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    d = std::max(d, std::abs(a[i] - b[i]));
+    m = std::max(m, std::abs(b[i]));
+  }
+  return d / m;
+}
+
+// In a small wave the nonlinear loads reproduce the linear run: heave, the 2-node coordinate and the
+// midship VBM by force summation, in a head wave λ = L. Two differences remain. (1) Discretisation:
+// the linear FK and C integrate the flow's mean panels with one point per panel, the nonlinear
+// integral the hull file's mesh with three points per triangle; both errors are O((kh)²) with
+// kh = 2π/24 for 24 stations, (kh)²/12 ≈ 0.6 % of the wave forces, and the response near the
+// heave–pitch resonance of λ = L can double that: 1.5 %, independent of the amplitude. (2) The
+// second-order terms (the waterline sliver, the stretched crest pressure, the rotated normals),
+// relative O(kA) = π H/λ: 0.3 % at H/λ = 0.1 %. Hence 2 % at H/λ = 0.1 %, and the part that grows with
+// the amplitude, the change of the difference from H/λ = 0.1 % to 0.2 %, at most 2 kA (a second-
+// order coefficient of order one).
+TEST(ModalNonlinearLoads, SmallAmplitudeRunEqualsTheLinearRun) {
+  const int steps = 400;  // 1.25 wave periods, the last quarter after the ramp
+  std::vector<std::array<double, 3>> differences;
+  for (const double steepness : {0.001, 0.002}) {
+    const auto linear = wigley_in_waves(steepness, false, steps);
+    const auto nonlinear = wigley_in_waves(steepness, true, steps);
+    differences.push_back({relative_difference(nonlinear.heave, linear.heave),
+                           relative_difference(nonlinear.two_node, linear.two_node),
+                           relative_difference(nonlinear.vbm, linear.vbm)});
+    std::printf("H/lambda %.3f: nonlinear vs linear: heave %.3e, 2-node %.3e, VBM %.3e\n", steepness,
+                differences.back()[0], differences.back()[1], differences.back()[2]);
+  }
+  const double ka = kPi * 0.001;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_LT(differences[0][i], 0.02);
+    EXPECT_LT(std::abs(differences[1][i] - differences[0][i]), 2.0 * ka);
+  }
 }
 
 }  // namespace

@@ -35,7 +35,11 @@ ModalShip::ModalShip(const std::vector<rankine::Panel>& body_half,
                      const std::vector<rankine::Panel>& free_surface_half,
                      const rankine::WaveRunOptions& flow, const structure::TimoshenkoBeam& beam,
                      const structure::DryModes& dry_modes, ModalShipOptions options)
-    : beam_(&beam), options_(std::move(options)), time_step_(flow.time_step) {
+    : beam_(&beam),
+      options_(std::move(options)),
+      density_(flow.density),
+      gravity_(flow.gravity),
+      time_step_(flow.time_step) {
   if (flow.fore_aft_symmetric)
     throw core::InputError("", 0, "hull", "the flexible ship needs the half-body ship path (a hull file)");
   for (const auto d : options_.rigid_dofs) {
@@ -177,6 +181,31 @@ VectorX ModalShip::acceleration(const VectorX& force, const VectorX& q, const Ve
   return start ? start_inertia_.solve(rhs) : inertia_.solve(rhs);
 }
 
+void ModalShip::use_nonlinear_loads(const geometry::HullMesh& hull, const waves::IncidentWave* wave,
+                                    rankine::CrestStretching stretching) {
+  ModalNonlinearOptions o;
+  o.density = density_;
+  o.gravity = gravity_;
+  o.stretching = stretching;
+  nonlinear_ = std::make_unique<ModalNonlinearLoads>(hull, modes(), num_rigid(), cut_modes_,
+                                                     beam_mass_points(*beam_), wave, o);
+  // C q is now inside the nonlinear loads.
+  total_stiffness_ = stiffness_ + flow_->local_restoring() + springs_;
+}
+
+void ModalShip::fluid_forces(double time, const VectorX& q, const VectorX& flow_force,
+                             const VectorX& flow_froude_krylov, const VectorX& load_force,
+                             const VectorX& load_froude_krylov, VectorX& force, VectorX& cut_force) const {
+  if (!nonlinear_) {
+    force = flow_force;
+    cut_force = load_force;
+    return;
+  }
+  const auto nl = nonlinear_->compute(time, q);
+  force = flow_force - flow_froude_krylov + nl.modal_force;
+  cut_force = load_force - load_froude_krylov + nl.cut_force;
+}
+
 void ModalShip::start(Eigen::Index frequency, const VectorX& q0, const VectorX& v0,
                       const ModalLoad& external) {
   const Eigen::Index n = flow_->num_modes();
@@ -186,10 +215,11 @@ void ModalShip::start(Eigen::Index frequency, const VectorX& q0, const VectorX& 
   state_.time = 0.0;
   state_.displacement = q0.size() > 0 ? q0 : VectorX::Zero(n);
   state_.velocity = v0.size() > 0 ? v0 : VectorX::Zero(n);
-  VectorX force = flow_->force();
+  VectorX force;
+  fluid_forces(0.0, state_.displacement, flow_->force(), flow_->froude_krylov_force(), flow_->load_force(),
+               flow_->load_froude_krylov_force(), force, state_.load_force);
   if (external) force += external(0.0, state_.displacement, state_.velocity, VectorX::Zero(n));
   state_.acceleration = acceleration(force, state_.displacement, state_.velocity, true);
-  state_.load_force = flow_->load_force();
 }
 
 ModalShip::Step ModalShip::compute(const ModalLoad& external) const {
@@ -201,8 +231,11 @@ ModalShip::Step ModalShip::compute(const ModalLoad& external) const {
   next.displacement = state_.displacement + dt * v_half;
   step.flow = flow_->compute(v_half, q_half);
   next.time = step.flow.time;
+  VectorX fluid;
+  fluid_forces(next.time, next.displacement, step.flow.force, step.flow.froude_krylov_force,
+               step.flow.load_force, step.flow.load_froude_krylov_force, fluid, next.load_force);
   if (!external) {
-    next.acceleration = acceleration(step.flow.force, next.displacement, v_half, false);
+    next.acceleration = acceleration(fluid, next.displacement, v_half, false);
   } else {
     // q̈^{n+1} = G(q̈): the load at the velocity v½ + ½Δt q̈ and acceleration q̈; a fixed point when
     // options_.coupling_iterations > 1 (Aitken), explicit (q̈ = a^n in the load) otherwise.
@@ -212,7 +245,7 @@ ModalShip::Step ModalShip::compute(const ModalLoad& external) const {
     const int limit = std::max(1, options_.coupling_iterations);
     for (int it = 1;; ++it) {
       const VectorX v_estimate = v_half + 0.5 * dt * estimate;
-      const VectorX force = step.flow.force + external(next.time, next.displacement, v_estimate, estimate);
+      const VectorX force = fluid + external(next.time, next.displacement, v_estimate, estimate);
       const VectorX updated = acceleration(force, next.displacement, v_half, false);
       step.iterations = it;
       if (limit == 1) {
@@ -229,7 +262,6 @@ ModalShip::Step ModalShip::compute(const ModalLoad& external) const {
     }
   }
   next.velocity = v_half + 0.5 * dt * next.acceleration;
-  next.load_force = step.flow.load_force;
   if (!next.displacement.allFinite() || !next.velocity.allFinite())
     throw core::NumericalError(
         fmt::format("hydroelastic: the modal coordinates are not finite at t = {:.4g} s", next.time));
@@ -252,7 +284,8 @@ double ModalShip::mode_slope(std::size_t mode, double x) const {
 std::vector<CutLoads> ModalShip::section_loads(const State& s, const VectorX& external) const {
   VectorX g = s.load_force - flow_->load_added_mass_infinite() * s.acceleration -
               flow_->load_local_damping() * s.velocity - flow_->load_local_restoring() * s.displacement -
-              cut_restoring_ * s.displacement - cut_inertia_ * s.acceleration;
+              cut_inertia_ * s.acceleration;
+  if (!nonlinear_) g -= cut_restoring_ * s.displacement;  // else inside load_force
   if (external.size() > 0) g += external;
   std::vector<CutLoads> loads(options_.cuts_x.size());
   for (std::size_t c = 0; c < loads.size(); ++c) {

@@ -7,6 +7,9 @@
 /// D_s = 2ζΩ on the elastic modes, C the generalised hydrostatic and gravity restoring
 /// (generalized_restoring.hpp), a0, b0, c0 and F_flow from rankine::ShipFlow with the modes as
 /// body modes (girder_modes.hpp); F_external is any further load (slamming, issue 12 item 4).
+/// With use_nonlinear_loads() the weakly nonlinear Froude–Krylov and restoring on the deformed hull
+/// (modal_nonlinear_loads.hpp, still water subtracted) replace C q and the flow's linear FK force,
+/// on the modes and on the cut modes (docs/theory/hydroelastic.md §6).
 ///
 /// Time scheme: the velocity Verlet of the rigid motions (rankine/motion_solver.hpp), staggered with
 /// the free surface, a0 on the left and the velocity terms implicit:
@@ -26,6 +29,7 @@
 
 #include "hydroflex/hydroelastic/generalized_restoring.hpp"
 #include "hydroflex/hydroelastic/girder_modes.hpp"
+#include "hydroflex/hydroelastic/modal_nonlinear_loads.hpp"
 #include "hydroflex/rankine/ship_flow.hpp"
 
 namespace hydroflex::hydroelastic {
@@ -93,7 +97,9 @@ class ModalShip {
     core::VectorX displacement;  ///< q
     core::VectorX velocity;      ///< q̇
     core::VectorX acceleration;  ///< q̈
-    core::VectorX load_force;    ///< the flow's generalised force on the cut modes (ShipFlow::load_force)
+    /// The fluid's generalised force on the cut modes without the local part: ShipFlow::load_force,
+    /// with the nonlinear loads its linear FK replaced by the nonlinear FK, restoring and weight.
+    core::VectorX load_force;
   };
   struct Step {
     State state;
@@ -101,6 +107,14 @@ class ModalShip {
     int iterations = 1;     ///< evaluations of the external load
     double residual = 0.0;  ///< relative change of q̈ in the last iteration (0 when explicit)
   };
+  /// Weakly nonlinear FK and restoring on the deformed hull in place of C q and the linear FK force
+  /// (docs/theory/hydroelastic.md §6); call before start(). `hull`: the hull up to the deck in the
+  /// ship's frame at rest; `wave`: the incident wave the flow sees (the same amplitude, frequency,
+  /// heading and ramp; lent; null: calm water).
+  void use_nonlinear_loads(const geometry::HullMesh& hull, const waves::IncidentWave* wave,
+                           rankine::CrestStretching stretching = rankine::CrestStretching::linear);
+  /// The nonlinear loads in use (null: linear).
+  [[nodiscard]] const ModalNonlinearLoads* nonlinear_loads() const { return nonlinear_.get(); }
   /// Calm water at t = 0 with the wave of frequency index `frequency` (negative: none), q(0) = q0
   /// and q̇(0) = v0 (empty: 0).
   void start(Eigen::Index frequency, const core::VectorX& q0 = {}, const core::VectorX& v0 = {},
@@ -131,6 +145,12 @@ class ModalShip {
  private:
   [[nodiscard]] core::VectorX acceleration(const core::VectorX& force, const core::VectorX& q,
                                            const core::VectorX& v_half, bool start) const;
+  /// The fluid's generalised forces (modes, cut modes) from the flow's at time t and the motions q:
+  /// the flow's own (linear), or with its FK replaced by the nonlinear loads.
+  void fluid_forces(double time, const core::VectorX& q, const core::VectorX& flow_force,
+                    const core::VectorX& flow_froude_krylov, const core::VectorX& load_force,
+                    const core::VectorX& load_froude_krylov, core::VectorX& force,
+                    core::VectorX& cut_force) const;
 
   const structure::TimoshenkoBeam* beam_;
   ModalShipOptions options_;
@@ -145,6 +165,8 @@ class ModalShip {
   core::MatrixX cut_restoring_;  ///< cut modes × modes
   core::MatrixX cut_inertia_;    ///< cut modes × modes: ∫_fore h_cut · φ_k dm
   std::unique_ptr<rankine::ShipFlow> flow_;
+  std::unique_ptr<ModalNonlinearLoads> nonlinear_;
+  double density_ = 0.0, gravity_ = 0.0;
   Eigen::PartialPivLU<core::MatrixX> start_inertia_;
   Eigen::PartialPivLU<core::MatrixX> inertia_;
   State state_;

@@ -19,13 +19,22 @@
 /// (OpenMP): the IncidentWave's const member functions are called from several threads. With
 /// `restoring` and `froude_krylov` the integral replaces the linear restoring C·q and the linear
 /// Froude–Krylov force; the weight of the body is the caller's (structure/: the mass distribution).
+///
+/// A deformed hull (the flexible ship, docs/theory/hydroelastic.md §6): every vertex X of the mesh
+/// at rest moves to x = R (X + d(X)) + ξ_T, d the elastic deflection; the moved mesh (flat panels
+/// between the moved vertices) is clipped by ζ_I and integrated as above, and the generalised
+/// forces F_j = ∬ p h_j(x)·n dS on any body modes h_j, evaluated at the current position x (the
+/// definition under the linear generalised restoring, hydroelastic/generalized_restoring.hpp).
 #pragma once
 
 #include <array>
+#include <functional>
 #include <vector>
 
+#include "hydroflex/core/constants.hpp"
 #include "hydroflex/geometry/hull_mesh.hpp"
 #include "hydroflex/geometry/wetted_surface.hpp"
+#include "hydroflex/rankine/rigid_modes.hpp"
 #include "hydroflex/waves/incident_wave.hpp"
 
 namespace hydroflex::rankine {
@@ -63,7 +72,14 @@ struct NonlinearFroudeKrylovLoads {
   double wetted_area = 0.0;  ///< m²
   /// Per wetted panel, of the total pressure (the still water is never subtracted here).
   std::vector<PanelPressureLoad> panels;
+  /// ∬ p h_j(x)·n dS per body mode of the deformed-hull compute() (empty otherwise), of the total
+  /// pressure (the still water is never subtracted here), N per unit modal coordinate.
+  core::VectorX modal_force;
 };
+
+/// The elastic deflection d(X) of a point X of the hull at rest (ship frame), m; applied before the
+/// rigid pose.
+using HullDeformation = std::function<core::Vec3(const core::Vec3& point)>;
 
 class NonlinearFroudeKrylov {
  public:
@@ -78,6 +94,12 @@ class NonlinearFroudeKrylov {
                NonlinearFroudeKrylovLoads& loads) const;
   [[nodiscard]] NonlinearFroudeKrylovLoads compute(const std::array<double, 6>& motions, double time,
                                                    const waves::IncidentWave* wave) const;
+  /// Loads on the deformed hull: each vertex X moved to R (X + deformation(X)) + ξ_T (`deformation`
+  /// may be empty: rigid), and the generalised forces on `modes` (loads.modal_force). The panel
+  /// loads and generalised_force are those of the moved mesh. Copies the mesh once per call.
+  void compute(const std::array<double, 6>& motions, const HullDeformation& deformation,
+               const std::vector<BodyMode>& modes, double time, const waves::IncidentWave* wave,
+               NonlinearFroudeKrylovLoads& loads) const;
 
   /// The calm-water integral at rest (never subtracted), as generalised_force.
   [[nodiscard]] const std::array<double, 6>& still_water() const { return still_water_; }
@@ -87,10 +109,16 @@ class NonlinearFroudeKrylov {
  private:
   void integrate(const std::array<double, 6>& motions, double time, const waves::IncidentWave* wave,
                  bool subtract, NonlinearFroudeKrylovLoads& loads) const;
+  /// The pressure of `wet` (points in the frame of its mesh, mapped by `pose`) into `loads`, with the
+  /// generalised forces on `modes` when given.
+  void integrate_wetted(const geometry::WettedSurface& wet, const geometry::RigidTransform& pose, double time,
+                        const waves::IncidentWave* incident, const std::vector<BodyMode>* modes,
+                        bool subtract, NonlinearFroudeKrylovLoads& loads) const;
   geometry::HullMesh hull_;
   NonlinearFroudeKrylovOptions options_;
   std::array<double, 6> still_water_{};
   mutable geometry::WettedSurfaceBuilder builder_;  // clipping buffers, a cache
+  mutable std::vector<double> panel_modal_;         // per wetted panel × mode, a cache
 };
 
 }  // namespace hydroflex::rankine

@@ -90,32 +90,22 @@ void ShipFlow::gather(const std::vector<VectorX>& per_group, VectorX& moving, Ve
   }
 }
 
-VectorX ShipFlow::force() const {
-  VectorX moving, loads;
-  gather(group_forces(), moving, loads);
-  return moving;
-}
-
-VectorX ShipFlow::load_force() const {
-  VectorX moving, loads;
-  gather(group_forces(), moving, loads);
-  return loads;
-}
-
-std::vector<VectorX> ShipFlow::group_forces() const {
-  std::vector<VectorX> parts;
-  parts.reserve(flows_.size());
-  for (const auto& flow : flows_) parts.push_back(flow->force());
-  return parts;
-}
-
+VectorX ShipFlow::force() const { return gathered(&ParityGroupFlow::force, false); }
+VectorX ShipFlow::load_force() const { return gathered(&ParityGroupFlow::force, true); }
 VectorX ShipFlow::froude_krylov_force() const {
+  return gathered(&ParityGroupFlow::froude_krylov_force, false);
+}
+VectorX ShipFlow::load_froude_krylov_force() const {
+  return gathered(&ParityGroupFlow::froude_krylov_force, true);
+}
+
+VectorX ShipFlow::gathered(VectorX (ParityGroupFlow::*per_group)() const, bool of_loads) const {
   std::vector<VectorX> parts;
   parts.reserve(flows_.size());
-  for (const auto& flow : flows_) parts.push_back(flow->froude_krylov_force());
+  for (const auto& flow : flows_) parts.push_back(((*flow).*per_group)());
   VectorX moving, loads;
   gather(parts, moving, loads);
-  return moving;
+  return of_loads ? loads : moving;
 }
 
 ShipFlow::Step ShipFlow::compute(const VectorX& velocity, const VectorX& displacement) const {
@@ -142,8 +132,7 @@ ShipFlow::Step ShipFlow::compute(const VectorX& velocity, const VectorX& displac
     froude_krylov.push_back(step.groups.back().froude_krylov_force);
   }
   gather(force, step.force, step.load_force);
-  VectorX unused;
-  gather(froude_krylov, step.froude_krylov_force, unused);
+  gather(froude_krylov, step.froude_krylov_force, step.load_froude_krylov_force);
   step.time = static_cast<double>(step_index() + 1) * time_step_;
   return step;
 }
