@@ -292,14 +292,6 @@ struct HullMassInput {
   std::optional<Vec3> radii_of_gyration;  ///< m; default (0.35 B, 0.25 L, 0.25 L)
 };
 
-/// The `nonlinear:` block (method.md §3.4).
-struct NonlinearInput {
-  bool froude_krylov = false;
-  bool restoring = false;
-  rankine::CrestStretching stretching = rankine::CrestStretching::linear;
-  [[nodiscard]] bool active() const { return froude_krylov || restoring; }
-};
-
 struct HullMotionsInput {
   std::optional<std::string> reference;  ///< `reference:` table for hydroflex plot
   HullRankineInput rankine;
@@ -646,19 +638,7 @@ std::unique_ptr<PreparedRun> prepare_hull_motions(io::CaseDocument& doc, io::Cas
     root.problem("mass",
                  "give either `mass:` or `mass_distribution:` (a CSV of segments or stations), not both");
   }
-  auto nonlinear = root.section("nonlinear");
-  in.nonlinear.froude_krylov = nonlinear.boolean("froude_krylov", false);
-  in.nonlinear.restoring = nonlinear.boolean("restoring", false);
-  in.nonlinear.stretching = nonlinear.choice("stretching", {"linear", "wheeler"}, "linear") == "wheeler"
-                                ? rankine::CrestStretching::wheeler
-                                : rankine::CrestStretching::linear;
-  if (in.nonlinear.froude_krylov != in.nonlinear.restoring) {
-    nonlinear.problem(
-        "froude_krylov",
-        "expected `froude_krylov` and `restoring` both true (the weakly nonlinear integral over the "
-        "instantaneous wetted hull) or both false (linear)");
-  }
-  nonlinear.finish();
+  in.nonlinear = read_nonlinear_input(root);
   auto mass = root.section("mass");
   in.mass_line = mass.line();
   in.mass.mass = mass.optional_number("mass", io::NumberRange::positive(), "kg");

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <utility>
@@ -65,6 +66,7 @@ struct HydroelasticInput {
   Vec3 beam_offset = Vec3::Zero();  ///< beam frame origin in the hull file frame (`beam_offset: {x, z}`)
   std::vector<std::pair<rankine::RigidDof, double>> springs;
   std::optional<SlammingInput> slamming;
+  NonlinearInput nonlinear;  ///< weakly nonlinear FK and restoring on the deformed hull
   bool split_whipping = false;
   int coupling_iterations = 0;  ///< 0: 1 for the impact part alone, 20 when the load depends on q̈
   double coupling_tolerance = 1e-8;
@@ -205,6 +207,7 @@ class HydroelasticRun final : public PreparedRun {
         unslammed = std::make_unique<hydroelastic::ModalShip>(flow.setup.body, flow.setup.free_surface,
                                                               options, beam, dry, ship_options);
     }
+    use_nonlinear(flow, {ship.get(), unslammed.get()}, input_.waves ? &ramped_wave : nullptr);
     const double encounter = input_.waves ? std::abs(options.encounter_frequency(omega)) : 0.0;
     // Duration: the given one, or the ramp plus 10 encounter periods (calm water: 40 √(L/g)).
     double duration = input_.rankine.settings.duration;
@@ -487,6 +490,7 @@ class HydroelasticRun final : public PreparedRun {
                       "steps not converged",
                       iterations_max,
                       ship_options.coupling_iterations > 1 ? "Aitken fixed point" : "explicit", unconverged));
+    if (input_.nonlinear.active()) summary.notes.push_back(nonlinear_line(flow));
     summary.notes.push_back(fmt::format("time step {:.4g} s, {} steps; flow setup {:.2f} s",
                                         options.time_step, steps, ship->flow().setup_seconds()));
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -533,6 +537,7 @@ class HydroelasticRun final : public PreparedRun {
                       input_.slamming->options.table.num_contact_points,
                       input_.slamming->options.cache_directory.empty() ? "" : ", cached on disk"));
     }
+    if (input_.nonlinear.active()) lines.push_back(nonlinear_line(flow));
     // The dense operators of one parity group: the memory problem's LU and its Dirichlet-to-Neumann
     // matrix, the local problem's LU (8 bytes a number); twice with split_whipping.
     const double nb = static_cast<double>(setup.body.size()),
@@ -544,6 +549,23 @@ class HydroelasticRun final : public PreparedRun {
   }
 
  private:
+  /// The `nonlinear:` block: the weakly nonlinear FK and restoring on the deformed hull up to the
+  /// deck replace C q and the linear FK in every ship of the run (docs/theory/hydroelastic.md §6).
+  void use_nonlinear(const PlacedHullFlow& flow, std::initializer_list<hydroelastic::ModalShip*> ships,
+                     const waves::IncidentWave* wave) const {
+    if (!input_.nonlinear.active()) return;
+    const auto hull = flow.floating.placed.translated(Vec3(-flow.reference_x, 0.0, 0.0));
+    for (auto* s : ships)
+      if (s != nullptr) s->use_nonlinear_loads(hull, wave, input_.nonlinear.stretching);
+  }
+  [[nodiscard]] std::string nonlinear_line(const PlacedHullFlow& flow) const {
+    return fmt::format(
+        "nonlinear: Froude-Krylov and restoring on the deformed hull up to the deck ({} panels, full), {} "
+        "crest stretching, in place of C q and the linear Froude-Krylov force",
+        flow.floating.placed.full().num_panels(),
+        input_.nonlinear.stretching == rankine::CrestStretching::wheeler ? "Wheeler" : "linear");
+  }
+
   /// The beam input moved to the flow frame (the hull's placement and `beam_offset`), with the cuts
   /// as nodes.
   [[nodiscard]] BeamInput beam_in_flow_frame(const FrameShift& shift) const {
@@ -692,6 +714,7 @@ std::unique_ptr<PreparedRun> prepare_hydroelastic(io::CaseDocument& doc, io::Cas
                                              "relative change of the acceleration");
     coupling->finish();
   }
+  in.nonlinear = read_nonlinear_input(root);
   in.split_whipping = root.boolean("split_whipping", false);
   if (in.split_whipping && !(in.slamming && in.slamming->active()))
     root.problem("split_whipping", "expected a `slamming:` block: whipping is what slamming adds");

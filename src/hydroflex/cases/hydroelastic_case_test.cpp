@@ -196,6 +196,32 @@ TEST(HydroelasticCase, AtForwardSpeedTheRingStaysAtItsWetFrequencyAndDoesNotGrow
   EXPECT_LT(last, 1.05 * first);
 }
 
+// `nonlinear: {froude_krylov: true, restoring: true}`: the weakly nonlinear FK and restoring on the
+// deformed hull in a small wave (H/λ = 0.1 %) give the linear run's VBM, within the 2 % that
+// hydroelastic_test (ModalNonlinearLoads.SmallAmplitudeRunEqualsTheLinearRun) reasons for the
+// two discretisations and the second-order terms; the still water is subtracted (zero at t = 0).
+TEST(HydroelasticCase, NonlinearLoadsInASmallWaveGiveTheLinearBendingMoment) {
+  const std::string waves =
+      "time: {time_step: 0.0025, duration: 0.8}\n"
+      "waves: {height: 0.001, period: 0.8, heading_deg: 180, ramp_periods: 0.5}\n";
+  const auto linear = io::ResultsFile(run_case(wigley_case(waves), "hydroelastic_linear_small"))
+                          .values("vertical_bending_moment");
+  const auto nonlinear =
+      io::ResultsFile(run_case(wigley_case(waves + "nonlinear: {froude_krylov: true, restoring: true}\n"),
+                               "hydroelastic_nonlinear_small"))
+          .values("vertical_bending_moment");
+  ASSERT_EQ(linear.size(), nonlinear.size());
+  EXPECT_EQ(nonlinear[0], 0.0);
+  double difference = 0.0, largest = 0.0;
+  for (std::size_t i = 0; i < linear.size(); ++i) {
+    difference = std::max(difference, std::abs(nonlinear[i] - linear[i]));
+    largest = std::max(largest, std::abs(linear[i]));
+  }
+  std::printf("VBM nonlinear vs linear, H/lambda 0.1 %%: %.3e relative\n", difference / largest);
+  EXPECT_GT(largest, 0.0);
+  EXPECT_LT(difference, 0.02 * largest);
+}
+
 TEST(HydroelasticCase, BadInputNamesTheKey) {
   EXPECT_NE(problems_of(wigley_case("waves: {height: 0.01}\n")).find("period"), std::string::npos);
   EXPECT_NE(problems_of(wigley_case("initial: {mode: torsion, value: 1.0}\n")).find("initial.mode"),
@@ -213,6 +239,11 @@ TEST(HydroelasticCase, BadInputNamesTheKey) {
   std::string no_beam = wigley_case("");
   no_beam.erase(no_beam.find("  beam:\n"), no_beam.find("  elastic_modes:") - no_beam.find("  beam:\n"));
   EXPECT_NE(problems_of(no_beam).find("structure.beam"), std::string::npos);
+  EXPECT_NE(problems_of(wigley_case("nonlinear: {froude_krylov: true}\n")).find("nonlinear.froude_krylov"),
+            std::string::npos);
+  EXPECT_NE(problems_of(wigley_case("nonlinear: {froude_krylov: true, restoring: true, stretching: cubic}\n"))
+                .find("nonlinear.stretching"),
+            std::string::npos);
   std::string variant_a = wigley_case("");
   variant_a.replace(variant_a.find("model: modes"), 12, "model: beam");
   EXPECT_NE(problems_of(variant_a).find("structure.model"), std::string::npos);

@@ -171,6 +171,24 @@ std::vector<rankine::RigidDof> read_rankine_dofs(io::CaseNode& root,
   return dofs;
 }
 
+NonlinearInput read_nonlinear_input(io::CaseNode& root) {
+  NonlinearInput in;
+  auto nonlinear = root.section("nonlinear");
+  in.froude_krylov = nonlinear.boolean("froude_krylov", false);
+  in.restoring = nonlinear.boolean("restoring", false);
+  in.stretching = nonlinear.choice("stretching", {"linear", "wheeler"}, "linear") == "wheeler"
+                      ? rankine::CrestStretching::wheeler
+                      : rankine::CrestStretching::linear;
+  if (in.froude_krylov != in.restoring) {
+    nonlinear.problem(
+        "froude_krylov",
+        "expected `froude_krylov` and `restoring` both true (the weakly nonlinear integral over the "
+        "instantaneous wetted hull) or both false (linear)");
+  }
+  nonlinear.finish();
+  return in;
+}
+
 WavesInput read_waves(io::CaseNode& waves, double radius, double gravity,
                       const std::vector<double>& default_ka, double default_ramp_periods,
                       double default_fit_periods) {

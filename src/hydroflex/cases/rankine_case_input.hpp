@@ -17,6 +17,7 @@
 #include "hydroflex/rankine/diffraction_solver.hpp"
 #include "hydroflex/rankine/hemisphere_radiation.hpp"
 #include "hydroflex/rankine/motion_solver.hpp"
+#include "hydroflex/rankine/nonlinear_froude_krylov.hpp"
 
 namespace hydroflex::cases {
 
@@ -39,6 +40,18 @@ struct RankineCaseInput {
 /// Reads `dofs` (names; `defaults` when the key is absent).
 [[nodiscard]] std::vector<rankine::RigidDof> read_rankine_dofs(
     io::CaseNode& root, const std::vector<rankine::RigidDof>& defaults);
+
+/// The `nonlinear:` block of `motions` and `hydroelastic` (method.md §3.4): weakly nonlinear
+/// Froude–Krylov and restoring on the instantaneous wetted hull, `froude_krylov` and `restoring`
+/// both true or both false (a problem on `nonlinear.froude_krylov` otherwise), `stretching`
+/// linear | wheeler.
+struct NonlinearInput {
+  bool froude_krylov = false;
+  bool restoring = false;
+  rankine::CrestStretching stretching = rankine::CrestStretching::linear;
+  [[nodiscard]] bool active() const { return froude_krylov || restoring; }
+};
+[[nodiscard]] NonlinearInput read_nonlinear_input(io::CaseNode& root);
 
 /// The `springs` section: `<dof>: stiffness` (N/m or N m/rad) for any of the six dofs.
 [[nodiscard]] std::vector<std::pair<rankine::RigidDof, double>> read_springs(io::CaseNode& root);
