@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "hydroflex/geometry/mesh_readers.hpp"
+#include "hydroflex/hydroelastic/modal_nonlinear_loads.hpp"
 #include "hydroflex/hydroelastic/modal_ship.hpp"
 #include "hydroflex/hydroelastic/modal_slamming.hpp"
 #include "hydroflex/rankine/ship_mesh.hpp"
@@ -26,6 +27,7 @@ using namespace hydroflex;  // NOLINT(google-build-using-namespace): benchmark f
 constexpr double kRho = 1000.0;
 
 struct CoupledShip {
+  geometry::HullMesh hull;  ///< up to the deck, ship frame
   rankine::ShipMesh mesh;
   std::unique_ptr<structure::TimoshenkoBeam> beam;
   std::unique_ptr<hydroelastic::ModalShip> ship;
@@ -48,6 +50,7 @@ CoupledShip* dtc_ship() {
     const auto box = raw.bounding_box();
     const double x_mid = 0.5 * (box.min.x() + box.max.x());
     const auto hull = raw.translated(core::Vec3(-x_mid, 0.0, 0.0));
+    c->hull = hull;
     rankine::ShipMeshSettings s;
     s.hull.num_stations = 80;
     s.hull.num_girth = 25;
@@ -148,5 +151,31 @@ void BM_DtcCoupledStepSlammingPart(benchmark::State& state) {
     benchmark::DoNotOptimize(c->slamming->compute(s.time, s.displacement, s.velocity, s.acceleration));
 }
 BENCHMARK(BM_DtcCoupledStepSlammingPart)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+/// One evaluation of the weakly nonlinear FK and restoring on the deformed hull (modal_nonlinear_loads.hpp):
+/// the DTC up to its deck moved by heave, pitch and the 2-node mode, clipped by the steep head wave
+/// λ = L after its ramp, integrated with the generalised forces on the 5 modes and 2 cut modes and
+/// the weight of the beam's mass points.
+void BM_DtcNonlinearLoads(benchmark::State& state) {
+  auto* c = dtc_ship();
+  if (c == nullptr) {
+    state.SkipWithError("DTC hull not installed");
+    return;
+  }
+  const hydroelastic::ModalNonlinearLoads loads(
+      c->hull, c->ship->modes(), c->ship->num_rigid(), c->ship->cut_modes(),
+      hydroelastic::beam_mass_points(*c->beam), c->ramped.get(), {kRho, core::kGravity});
+  core::VectorX q = core::VectorX::Zero(static_cast<Eigen::Index>(c->ship->modes().size()));
+  double t = 10.0;
+  for (auto _ : state) {
+    q[0] = 0.02 * std::sin(t);
+    q[1] = 0.01 * std::cos(t);
+    q[2] = 0.01 * std::sin(3.0 * t);
+    benchmark::DoNotOptimize(loads.compute(t, q));
+    t += 0.004;
+  }
+  state.counters["hull_panels"] = static_cast<double>(loads.integral().hull().num_panels());
+}
+BENCHMARK(BM_DtcNonlinearLoads)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
