@@ -183,6 +183,7 @@ VectorX ModalShip::acceleration(const VectorX& force, const VectorX& q, const Ve
 
 void ModalShip::use_nonlinear_loads(const geometry::HullMesh& hull, const waves::IncidentWave* wave,
                                     rankine::CrestStretching stretching) {
+  HYDROFLEX_VERIFY(state_.displacement.size() == 0, "use_nonlinear_loads after start()");
   ModalNonlinearOptions o;
   o.density = density_;
   o.gravity = gravity_;
