@@ -406,6 +406,74 @@ TEST(ModalNonlinearLoads, AtRestInCalmWaterTheShipStaysAtRest) {
   EXPECT_LT(vbm_max, 1e-12 * still_bending);
 }
 
+// Without elastic modes the modal ship with the nonlinear loads is the rigid-body motion solver with
+// its own weakly nonlinear load (rankine::NonlinearFroudeKrylov on the posed hull plus the weight at
+// the posed centre of gravity, the still water subtracted as here): the same equations, the same
+// scheme, the same wetted polygons (the moved mesh clipped in place of the posed heights: an affine
+// map), so the same heave and pitch in a steep head wave (H/λ = 5 %) to round-off.
+TEST(ModalNonlinearLoads, RigidOnlyReproducesTheMotionSolversNonlinearLoad) {
+  FlexibleWigley wigley;
+  const auto hull = geometry::WigleyHull::classic(1.0, 0.1, 0.0625, 0.0625).mesh(40, 8, 4);
+  auto& flow = wigley.flow;
+  const double omega = std::sqrt(2.0 * kPi * kGravity / 1.0);
+  flow.amplitude = 0.025;
+  flow.heading = kPi;
+  flow.frequencies = {omega};
+  flow.ramp_periods = 1.0;
+  flow.fit_periods = 1.0;  // 2 periods in all: the steep wave reaches the hull for a whole period
+  wigley.options.elastic_modes = 0;
+  wigley.options.cuts_x = {};
+  const waves::AiryWave wave(waves::AiryWaveOptions{flow.amplitude, omega, kPi, 0.0, 0.0, kGravity});
+  const waves::RampedWave ramped(wave, flow.ramp_periods * 2.0 * kPi / omega);
+  auto ship = wigley.ship();
+  ship->use_nonlinear_loads(hull, &ramped);
+
+  rankine::MotionOptions motion;
+  static_cast<rankine::WaveRunOptions&>(motion) = flow;
+  motion.dofs = {rankine::RigidDof::heave, rankine::RigidDof::pitch};
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) motion.body.mass(a == 0 ? 2 : 4, b == 0 ? 2 : 4) = ship->mass()(a, b);
+  }
+  rankine::NonlinearFroudeKrylovOptions o;
+  o.density = kRho;
+  const rankine::NonlinearFroudeKrylov integral(hull, o);
+  double mass = 0.0;
+  Vec3 cog = Vec3::Zero();
+  for (const auto& m : beam_mass_points(wigley.beam)) {
+    mass += m.mass;
+    cog += m.mass * m.position;
+  }
+  cog /= mass;
+  const auto load = [&](const std::array<double, 6>& xi, double time, const waves::IncidentWave* w) {
+    const auto loads = integral.compute(xi, time, w);
+    VectorX f(6);
+    for (Eigen::Index k = 0; k < 6; ++k) f[k] = loads.generalised_force[static_cast<std::size_t>(k)];
+    const Vec3 weight(0.0, 0.0, -mass * kGravity);
+    f.segment<3>(0) += weight;
+    f.segment<3>(3) += geometry::RigidTransform::from_motions(xi).apply(cog).cross(weight);
+    return f;
+  };
+  const VectorX still = load({}, 0.0, nullptr);
+  motion.nonlinear_load = [&](Eigen::Index, double time, const VectorX& q) {
+    return VectorX(load({q[0], q[1], q[2], q[3], q[4], q[5]}, time, &ramped) - still);
+  };
+  const auto reference = rankine::compute_motions(wigley.mesh.body, wigley.mesh.free_surface, motion);
+  const auto steps = reference.motion[0].size() - 1;
+  ASSERT_GT(steps, 100);
+  ship->start(0);
+  double worst = 0.0, largest = 0.0;
+  for (Eigen::Index n = 1; n <= steps; ++n) {
+    ship->commit(ship->compute());
+    for (int a = 0; a < 2; ++a) {
+      worst = std::max(worst, std::abs(ship->state().displacement[a] - reference.motion[a == 0 ? 0 : 1][n]));
+      largest = std::max(largest, std::abs(reference.motion[a == 0 ? 0 : 1][n]));
+    }
+  }
+  std::printf("rigid-only nonlinear vs the motion solver: %.3e of the largest motion, %lld steps\n",
+              worst / largest, static_cast<long long>(steps));
+  EXPECT_LT(worst, 1e-9 * largest);
+}
+
 /// Heave, the 2-node coordinate and the midship VBM of the flexible Wigley hull in a head wave λ = L
 /// of steepness H/λ, linear or with the nonlinear loads, over `steps` steps.
 struct WaveRecord {

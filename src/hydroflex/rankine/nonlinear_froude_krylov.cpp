@@ -11,6 +11,10 @@ namespace hydroflex::rankine {
 
 using core::Vec3;
 
+namespace {
+constexpr std::ptrdiff_t kParallelPanels = 4096;  ///< wetted panels from which the loop is parallel
+}  // namespace
+
 NonlinearFroudeKrylov::NonlinearFroudeKrylov(const geometry::HullMesh& hull,
                                              const NonlinearFroudeKrylovOptions& options)
     : hull_(hull.full()), options_(options) {
@@ -100,7 +104,9 @@ void NonlinearFroudeKrylov::integrate_wetted(const geometry::WettedSurface& wet,
   const std::size_t nm = modes != nullptr ? modes->size() : 0;
   panel_modal_.assign(wet_panels.size() * nm, 0.0);
   const auto count = static_cast<std::ptrdiff_t>(wet_panels.size());
-#pragma omp parallel for schedule(static)
+  // A small hull stays serial: its loop gains little from a second thread and loses much when that
+  // thread finds no free core (docs/performance.md, nonlinear loads on the deformed hull).
+#pragma omp parallel for schedule(static) if (count >= kParallelPanels)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     const geometry::WettedPanel& panel = wet_panels[static_cast<std::size_t>(i)];
     const Vec3 centroid = pose.apply(panel.centroid);
