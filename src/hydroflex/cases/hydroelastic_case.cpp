@@ -554,6 +554,11 @@ class HydroelasticRun final : public PreparedRun {
   void use_nonlinear(const PlacedHullFlow& flow, std::initializer_list<hydroelastic::ModalShip*> ships,
                      const waves::IncidentWave* wave) const {
     if (!input_.nonlinear.active()) return;
+    if (input_.slamming && input_.slamming->active() &&
+        input_.slamming->options.applied_force == slamming::AppliedSlammingForce::total)
+      core::warn(
+          "hydroelastic: slamming.applied_force total adds the GWM's hydrostatic part, which the nonlinear "
+          "restoring already holds at the sections (counted twice); use impact or dynamic");
     const auto hull = flow.floating.placed.translated(Vec3(-flow.reference_x, 0.0, 0.0));
     for (auto* s : ships)
       if (s != nullptr) s->use_nonlinear_loads(hull, wave, input_.nonlinear.stretching);

@@ -212,6 +212,12 @@ TEST(HydroelasticCase, NonlinearLoadsInASmallWaveGiveTheLinearBendingMoment) {
           .values("vertical_bending_moment");
   ASSERT_EQ(linear.size(), nonlinear.size());
   EXPECT_EQ(nonlinear[0], 0.0);
+  // `hydroflex check` says that the nonlinear loads are on.
+  auto doc = io::CaseDocument::parse(wigley_case("nonlinear: {froude_krylov: true, restoring: true}\n"),
+                                     "hydroelastic.yaml", HYDROFLEX_TEST_BINARY_DIR);
+  bool mentioned = false;
+  for (const auto& line : prepare_case(doc)->check_report()) mentioned |= line.rfind("nonlinear:", 0) == 0;
+  EXPECT_TRUE(mentioned);
   double difference = 0.0, largest = 0.0;
   for (std::size_t i = 0; i < linear.size(); ++i) {
     difference = std::max(difference, std::abs(nonlinear[i] - linear[i]));
