@@ -290,11 +290,13 @@ struct BoxHull {
   geometry::HullMesh to_deck;
   std::vector<rankine::Panel> mean_wetted_half;
 };
-BoxHull box_hull(double L, double B, double T, std::size_t n) {
+BoxHull box_hull(double length, double breadth, double draft, std::size_t n) {
   BoxHull b;
-  b.to_deck = geometry::make_box(Vec3(-0.5 * L, -0.5 * B, -T), Vec3(0.5 * L, 0.5 * B, T), 4 * n, n, n);
-  for (const auto& p : rankine::rankine_panels(geometry::make_box(
-           Vec3(-0.5 * L, 0.0, -T), Vec3(0.5 * L, 0.5 * B, 0.0), 4 * n, n / 2, n / 2, true))) {
+  b.to_deck = geometry::make_box(Vec3(-0.5 * length, -0.5 * breadth, -draft),
+                                 Vec3(0.5 * length, 0.5 * breadth, draft), 4 * n, n, n);
+  for (const auto& p : rankine::rankine_panels(geometry::make_box(Vec3(-0.5 * length, 0.0, -draft),
+                                                                  Vec3(0.5 * length, 0.5 * breadth, 0.0),
+                                                                  4 * n, n / 2, n / 2, true))) {
     if (!(p.centroid.z() > -1e-12 && p.normal.z() < -0.5)) b.mean_wetted_half.push_back(p);
   }
   return b;
@@ -307,8 +309,9 @@ BoxHull box_hull(double L, double B, double T, std::size_t n) {
 // Both are discretisations of the same derivative (moved flat panels with a 3-point rule; one point
 // per mean panel): their difference must fall at second order in the panel size.
 TEST(ModalNonlinearLoads, SmallDeflectionsGiveTheLinearGeneralisedRestoring) {
-  const double L = 1.0, B = 0.2, T = 0.05;
-  const auto beam = uniform_beam(-0.5 * L, L, kRho * L * B * T, -0.2 * T, 4.0, 16);
+  const double length = 1.0, breadth = 0.2, draft = 0.05;
+  const auto beam =
+      uniform_beam(-0.5 * length, length, kRho * length * breadth * draft, -0.2 * draft, 4.0, 16);
   const auto dry = structure::compute_dry_modes(beam, 10);
   std::vector<rankine::BodyMode> modes =
       rankine::rigid_body_modes({rankine::RigidDof::heave, rankine::RigidDof::pitch});
@@ -318,7 +321,7 @@ TEST(ModalNonlinearLoads, SmallDeflectionsGiveTheLinearGeneralisedRestoring) {
   const auto nm = static_cast<Eigen::Index>(modes.size());
   std::vector<double> error;
   for (const std::size_t n : {std::size_t{8}, std::size_t{16}}) {
-    const BoxHull box = box_hull(L, B, T, n);
+    const BoxHull box = box_hull(length, breadth, draft, n);
     const core::MatrixX c = generalized_restoring(box.mean_wetted_half, modes, masses, kRho, kGravity);
     const core::MatrixX c_cut =
         generalized_restoring(box.mean_wetted_half, cuts, modes, masses, kRho, kGravity);
@@ -327,10 +330,11 @@ TEST(ModalNonlinearLoads, SmallDeflectionsGiveTheLinearGeneralisedRestoring) {
     for (Eigen::Index k = 0; k < nm; ++k) {
       // A displacement of 0.1 % of the draught at the largest point of the mode.
       double largest = 0.0;
-      for (double x = -0.5 * L; x <= 0.5 * L; x += 0.01 * L)
-        largest = std::max(largest,
-                           std::abs(modes[static_cast<std::size_t>(k)].displacement(Vec3(x, 0.0, 0.0)).z()));
-      const double eps = 1e-3 * T / largest;
+      for (int i = 0; i <= 100; ++i) {
+        const Vec3 p(length * (0.01 * i - 0.5), 0.0, 0.0);
+        largest = std::max(largest, std::abs(modes[static_cast<std::size_t>(k)].displacement(p).z()));
+      }
+      const double eps = 1e-3 * draft / largest;
       VectorX q = VectorX::Zero(nm);
       q[k] = eps;
       const auto plus = loads.total(0.0, q, true);
