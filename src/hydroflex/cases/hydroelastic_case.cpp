@@ -636,7 +636,6 @@ class HydroelasticRun final : public PreparedRun {
         if (sensor_output) sensor_output->reload(writer, loaded);
         first_step = loaded;
         resumed = true;
-        spdlog::info("hydroelastic: resumed after step {} (t = {:.4g} s)", loaded - 1, ship->state().time);
       }
     }
     if (!resumed) record(ship->state());
