@@ -328,16 +328,7 @@ class HydroelasticRun final : public PreparedRun {
     std::unique_ptr<hydroelastic::ModalSlamming> slam;
     std::unique_ptr<hydroelastic::ModalShip> unslammed;  // split_whipping: the same ship without slamming
     if (input_.slamming && input_.slamming->active()) {
-      auto so = input_.slamming->options;
-      for (auto& x : so.x_range) x = shift.x(x);
-      for (auto& r : so.regions)
-        for (auto& x : r.x_range) x = shift.x(x);
-      so.density = input_.rankine.water.density;
-      so.gravity = gravity;
-      so.forward_speed = options.speed();
-      so.pitch_reference_x = 0.0;
-      so.message_offset = shift.offset;
-      for (auto& sensor : so.sensors) sensor.position += shift.offset;
+      const auto so = slamming_options(shift, options.speed());
       try {
         auto sections = std::make_unique<slamming::ShipSlammingSections>(
             flow.floating.placed.translated(Vec3(-flow.reference_x, 0.0, 0.0)), so);
@@ -706,6 +697,22 @@ class HydroelasticRun final : public PreparedRun {
   }
   [[nodiscard]] bool can_resume() const override { return true; }
 
+  /// The `slamming:` options in the flow frame (stations, sensors), with the water and the speed.
+  [[nodiscard]] slamming::ShipSlammingSectionsOptions slamming_options(const FrameShift& shift,
+                                                                       double speed) const {
+    auto so = input_.slamming->options;
+    for (auto& x : so.x_range) x = shift.x(x);
+    for (auto& r : so.regions)
+      for (auto& x : r.x_range) x = shift.x(x);
+    so.density = input_.rankine.water.density;
+    so.gravity = input_.rankine.water.gravity;
+    so.forward_speed = speed;
+    so.pitch_reference_x = 0.0;
+    so.message_offset = shift.offset;
+    for (auto& sensor : so.sensors) sensor.position += shift.offset;
+    return so;
+  }
+
   /// The grid and its free-surface stability estimate, the time-step limits of the modes retained
   /// (from the dry frequencies: the wet ones are lower, so the limits are conservative), the slamming
   /// sections and a memory estimate. No solve.
@@ -738,13 +745,21 @@ class HydroelasticRun final : public PreparedRun {
           fmt::format("slamming: {} GWM sections x {} contact points (tables preprocessed once{})", sections,
                       input_.slamming->options.table.num_contact_points,
                       input_.slamming->options.cache_directory.empty() ? "" : ", cached on disk"));
+      // The stations and the sensors as the run places them (no tables): a bad one exits 2 here.
+      const auto so = slamming_options(frame_shift(flow, input_.case_file, input_.beam_line), 0.0);
+      try {
+        slamming::ShipSlammingSections::check(
+            flow.floating.placed.translated(Vec3(-flow.reference_x, 0.0, 0.0)), so);
+      } catch (const core::InputError& e) {
+        throw_on_case_keys(e, input_.case_file);
+      }
       const auto& sensors = input_.slamming->options.sensors;
       if (!sensors.empty()) {
         const auto panels = std::count_if(sensors.begin(), sensors.end(),
                                           [](const slamming::ShipSensor& s) { return s.is_force_sensor(); });
         lines.push_back(
-            fmt::format("sensors: {} force panels, {} pressure gauges (placed on the sections "
-                        "when the run starts)",
+            fmt::format("sensors: {} force panels, {} pressure gauges, each on the hull and on a "
+                        "section",
                         panels, static_cast<std::ptrdiff_t>(sensors.size()) - panels));
       }
     }

@@ -467,6 +467,20 @@ TEST(HydroelasticCase, BadInputNamesTheKey) {
       std::string::npos);
   EXPECT_NE(problems_of(wigley_case("sensors:\n  - {name: A, position: " + on_hull + "}\n")).find("sensors"),
             std::string::npos);
+  // `hydroflex check` places the sensors as the run does (no tables) and names a bad one.
+  {
+    auto doc = io::CaseDocument::parse(
+        wigley_case(slamming + "sensors:\n  - {name: A, position: [0.40, 0.03, -0.02]}\n"),
+        "hydroelastic.yaml", HYDROFLEX_TEST_BINARY_DIR);
+    auto prepared = prepare_case(doc);
+    std::string problems;
+    try {
+      (void)prepared->check_report();
+    } catch (const core::InputError& e) {
+      problems = e.what();
+    }
+    EXPECT_NE(problems.find("off the hull"), std::string::npos) << problems;
+  }
   std::string heavy = wigley_case("");
   heavy.replace(heavy.find("mass_per_length: 2.7778"), 23, "mass_per_length: 3.0");
   EXPECT_NE(problems_of(heavy).find("beam"), std::string::npos);

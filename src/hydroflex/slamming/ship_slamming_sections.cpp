@@ -390,8 +390,18 @@ std::vector<std::shared_ptr<const ContactPointTable>> preprocess_tables(
   return tables;
 }
 
+void ShipSlammingSections::check(const geometry::HullMesh& hull, const ShipSlammingSectionsOptions& options) {
+  const ShipSlammingSections geometry_only(hull, options, GeometryOnly{});
+}
+
 ShipSlammingSections::ShipSlammingSections(const geometry::HullMesh& hull,
                                            const ShipSlammingSectionsOptions& options)
+    : ShipSlammingSections(hull, options, GeometryOnly{}) {
+  build_tables(hull);
+}
+
+ShipSlammingSections::ShipSlammingSections(const geometry::HullMesh& hull,
+                                           const ShipSlammingSectionsOptions& options, GeometryOnly /*tag*/)
     : options_(options) {
   options_.validate();
   const auto regions = options_.resolved_regions();
@@ -437,17 +447,25 @@ ShipSlammingSections::ShipSlammingSections(const geometry::HullMesh& hull,
   }
   if (!all.empty()) throw core::InputError(std::move(all));
 
+  sections_.reserve(n);
+  for (auto& s : converted) sections_.push_back(std::move(*s));
+  cuts_ = std::move(cuts);
+  keys_ = std::move(keys);
+  stations_ = std::move(stations);
+  // Bad sensors are reported before the tables are built (the costly part).
+  place_sensors(hull, pressure_sensors_, force_sensors_);
+}
+
+void ShipSlammingSections::build_tables(const geometry::HullMesh& hull) {
+  const std::size_t n = sections_.size();
+  const auto& cuts = cuts_;
+  const auto& keys = keys_;
+  const auto& stations = stations_;
+  auto& pressure_sensors = pressure_sensors_;
+  auto& force_sensors = force_sensors_;
   std::vector<SectionContour> contours;
   contours.reserve(n);
-  sections_.reserve(n);
-  for (auto& s : converted) {
-    contours.push_back(s->contour);
-    sections_.push_back(std::move(*s));
-  }
-  // Bad sensors are reported before the tables are built (the costly part).
-  std::vector<std::vector<PressureSensor>> pressure_sensors;
-  std::vector<std::vector<ForceSensor>> force_sensors;
-  place_sensors(hull, pressure_sensors, force_sensors);
+  for (const auto& s : sections_) contours.push_back(s.contour);
   std::vector<std::string> failures;
   auto tables =
       preprocess_tables(contours, options_.table, options_.cache_directory, &preprocessing_, &failures);
@@ -505,6 +523,9 @@ ShipSlammingSections::ShipSlammingSections(const geometry::HullMesh& hull,
                            std::move(force_sensors[i]));
     slamming_.back().restore({false, false, 0.0, -sections_[i].keel_height});
   }
+  cuts_.clear();
+  pressure_sensors_.clear();
+  force_sensors_.clear();
 }
 
 void ShipSlammingSections::place_sensors(const geometry::HullMesh& hull,

@@ -248,6 +248,10 @@ class ShipSlammingSections {
   /// are built.
   static constexpr int kTableRetries = 3;
   ShipSlammingSections(const geometry::HullMesh& hull, const ShipSlammingSectionsOptions& options);
+  /// What `hydroflex check` can say without the tables: cuts every station, converts the cuts and
+  /// places every sensor, throwing the constructor's core::InputError for a bad option, station or
+  /// sensor. No table is built (cheap).
+  static void check(const geometry::HullMesh& hull, const ShipSlammingSectionsOptions& options);
 
   [[nodiscard]] std::size_t num_sections() const { return sections_.size(); }
   [[nodiscard]] const ShipSection& section(std::size_t i) const { return sections_[i]; }
@@ -273,7 +277,13 @@ class ShipSlammingSections {
   void restore(const std::vector<SlammingSection::EventState>& events);
 
  private:
+  struct GeometryOnly {};
+  ShipSlammingSections(const geometry::HullMesh& hull, const ShipSlammingSectionsOptions& options,
+                       GeometryOnly /*tag*/);
   void check_size(std::size_t n, const char* what) const;
+  /// The tables of the converted sections (retrying failed ones on coarser contours), then the
+  /// SlammingSections.
+  void build_tables(const geometry::HullMesh& hull);
   /// Places every sensor (InputError with every bad one) and gives each section its sensors.
   void place_sensors(const geometry::HullMesh& hull, std::vector<std::vector<PressureSensor>>& pressure,
                      std::vector<std::vector<ForceSensor>>& force);
@@ -283,6 +293,13 @@ class ShipSlammingSections {
   std::vector<std::array<double, 2>> strips_;
   std::vector<SlammingSection> slamming_;
   TablePreprocessing preprocessing_;
+  // Construction only (between the geometry and the tables): the raw cuts, their option keys and
+  // stations, the sensors of each section.
+  std::vector<geometry::SectionContour> cuts_;
+  std::vector<std::string> keys_;
+  std::vector<double> stations_;
+  std::vector<std::vector<PressureSensor>> pressure_sensors_;
+  std::vector<std::vector<ForceSensor>> force_sensors_;
   std::vector<SensorPlacement> placements_;
   /// Index of each sensor among its section's pressure sensors and force sensors (or npos).
   std::vector<std::size_t> pressure_index_, force_index_;
