@@ -26,7 +26,9 @@
 #include "hydroflex/cases/rankine_case_input.hpp"
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
+#include "hydroflex/coupling/ship_section_loads.hpp"
 #include "hydroflex/geometry/mass_distribution.hpp"
+#include "hydroflex/hydroelastic/cut_loads.hpp"
 #include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/rankine/nonlinear_froude_krylov.hpp"
 #include "hydroflex/waves/airy_wave.hpp"
@@ -300,6 +302,13 @@ struct NonlinearInput {
   [[nodiscard]] bool active() const { return froude_krylov || restoring; }
 };
 
+/// The `sectional_loads:` block (hull file frame).
+struct SectionalLoadsInput {
+  std::vector<double> cuts_x;         ///< m
+  std::optional<double> z_reference;  ///< m; default: the calm waterline
+  int line = 0;
+};
+
 struct HullMotionsInput {
   std::optional<std::string> reference;  ///< `reference:` table for hydroflex plot
   HullRankineInput rankine;
@@ -307,6 +316,7 @@ struct HullMotionsInput {
   HullMassInput mass;
   std::optional<std::filesystem::path> mass_distribution;  ///< CSV, positions in the hull file frame
   NonlinearInput nonlinear;
+  std::optional<SectionalLoadsInput> sectional_loads;
   std::vector<std::pair<rankine::RigidDof, double>> springs;
   std::optional<rankine::DecaySpec> decay;
   HullWavesInput waves;
@@ -411,6 +421,35 @@ HullBodyModel hull_body_model(const PlacedHullFlow& flow, const HullMotionsInput
   return model;
 }
 
+/// The hinge modes of the sectional-load cuts and their rows (hydroelastic/cut_loads.hpp) in the
+/// frame of the flow (origin at the reference point). Throws core::InputError on
+/// sectional_loads.cuts_x for a cut outside the hull's length.
+hydroelastic::RigidCutLoadModes section_cut_modes_of(const PlacedHullFlow& flow, const HullBodyModel& model,
+                                                     const SectionalLoadsInput& in,
+                                                     const std::string& case_file) {
+  const Vec3 origin_file = flow.floating.to_file_frame(Vec3(flow.reference_x, 0.0, 0.0));
+  // The hull's length (the whole hull file, placed), in the flow's frame.
+  const auto box = flow.floating.placed.bounding_box();
+  const double x_min = box.min.x() - flow.reference_x, x_max = box.max.x() - flow.reference_x;
+  std::vector<double> cuts;
+  std::vector<core::InputProblem> problems;
+  for (const double x : in.cuts_x) {
+    cuts.push_back(x - origin_file.x());
+    // Round-off of the frame shift: a cut given at the hull's end is on it.
+    const double slack = 1e-9 * (x_max - x_min);
+    if (cuts.back() < x_min - slack || cuts.back() > x_max + slack) {
+      problems.push_back({case_file, in.line, 0, "sectional_loads.cuts_x",
+                          fmt::format("expected cuts on the hull, x = {:.6g} to {:.6g} m (hull file frame), "
+                                      "found {:.6g} m",
+                                      x_min + origin_file.x(), x_max + origin_file.x(), x)});
+    }
+  }
+  if (!problems.empty()) throw core::InputError(std::move(problems));
+  const double z_reference = in.z_reference ? *in.z_reference - origin_file.z() : 0.0;
+  return hydroelastic::rigid_section_cut_modes(flow.setup.body, cuts, z_reference, *model.distribution,
+                                               flow.setup.options.density, flow.setup.options.gravity);
+}
+
 class HullMotionsRun final : public PreparedRun {
  public:
   explicit HullMotionsRun(HullMotionsInput input) : input_(std::move(input)) {}
@@ -435,6 +474,14 @@ class HullMotionsRun final : public PreparedRun {
     }
     options.dofs = input_.dofs;
     options.body = model.body;
+    if (input_.sectional_loads) {
+      const auto cuts = section_cut_modes_of(flow, model, *input_.sectional_loads, input_.case_file);
+      options.load_modes = cuts.modes;
+      options.load_rows = cuts.rows;
+      // The restoring of the same panel integral as the cut rows (cut_loads.hpp), not the
+      // hydrostatics of the hull file's mesh: the loads then close at the ends of the ship.
+      options.body.restoring = cuts.rigid_restoring;
+    }
     io::ResultsWriter writer(
         context.output_directory,
         {"motions", input_.case_file, input_.case_text,
@@ -450,6 +497,10 @@ class HullMotionsRun final : public PreparedRun {
           hull_axes(flow.setup.waterline_length, gravity, flow.setup.speed, options.heading);
     record_options.nondimensional_rao = !input_.decay;  // heave/A, pitch/(kA): the usual RAOs
     record_options.gravity = gravity;
+    if (input_.sectional_loads) {
+      record_options.cuts_x = input_.sectional_loads->cuts_x;
+      if (!input_.decay) record_options.wave_run = static_cast<const rankine::WaveRunOptions&>(options);
+    }
     MotionRecords records(writer, options.dofs, std::move(record_options));
     // Before the nonlinear loads' incident waves are built from the frequencies still to run.
     const std::size_t resumed = records.resume(context.resume && can_resume(), options.frequencies);
@@ -529,6 +580,21 @@ class HullMotionsRun final : public PreparedRun {
                                         result.stable_time_step));
     if (resumed > 0)
       summary.notes.push_back(fmt::format("resumed: {} frequencies were in results.nc", resumed));
+    if (input_.sectional_loads && !input_.decay) {
+      // The stored run (last frequency): first harmonic and peaks of the VBM at the first cut.
+      const double omega = result.frequencies[result.frequencies.size() - 1];
+      const auto window = rankine::wave_run_steps(options, omega);
+      const core::VectorX vbm = result.load.back().row(1).transpose();
+      const auto stats =
+          coupling::analyse_section_load(vbm, options.time_step, std::abs(options.encounter_frequency(omega)),
+                                         window.fit_first, window.steps);
+      summary.notes.push_back(fmt::format(
+          "VBM at x = {:.6g} m (hull file frame), omega = {:.4g} rad/s: first harmonic {:.4g} N m per m of "
+          "wave "
+          "amplitude, hogging peak {:.4g} N m, sagging peak {:.4g} N m (wave-induced, hogging +)",
+          input_.sectional_loads->cuts_x.front(), omega, std::abs(stats.first_harmonic) / options.amplitude,
+          stats.hogging_peak, stats.sagging_peak));
+    }
     if (input_.decay) {
       for (std::size_t d = 0; d < result.dofs.size(); ++d) {
         if (result.dofs[d] != input_.decay->dof) continue;
@@ -659,6 +725,24 @@ std::unique_ptr<PreparedRun> prepare_hull_motions(io::CaseDocument& doc, io::Cas
         "instantaneous wetted hull) or both false (linear)");
   }
   nonlinear.finish();
+  if (auto loads = root.optional_section("sectional_loads")) {
+    SectionalLoadsInput sl;
+    sl.line = loads->line();
+    sl.cuts_x = loads->number_list("cuts_x", io::NumberRange::any(), 1);
+    sl.z_reference = loads->optional_number("z_reference", io::NumberRange::any(), "m (hull file frame)");
+    loads->finish();
+    if (!in.mass_distribution) {
+      root.problem("sectional_loads",
+                   "expected `mass_distribution:` (a CSV of segments or stations) with `sectional_loads`: "
+                   "the loads sum the inertia and weight of the mass forward of each cut");
+    }
+    if (in.nonlinear.active()) {
+      root.problem("sectional_loads",
+                   "sectional loads with `nonlinear:` are not built yet (the nonlinear pressure on the part "
+                   "forward of each cut); run them linear (remove the `nonlinear:` block)");
+    }
+    in.sectional_loads = std::move(sl);
+  }
   auto mass = root.section("mass");
   in.mass_line = mass.line();
   in.mass.mass = mass.optional_number("mass", io::NumberRange::positive(), "kg");

@@ -6,10 +6,12 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -185,6 +187,85 @@ TEST(HullWaves, BadHullMotionInputNamesTheKey) {
   std::string both_parities = wigley_motions_case("nonlinear: {froude_krylov: true, restoring: true}\n");
   both_parities.replace(both_parities.find("dofs: [heave, pitch]"), 20, "dofs: [heave, roll]");
   EXPECT_NE(problems_of(both_parities).find("dofs"), std::string::npos);
+}
+
+/// A mass distribution of the Wigley case's hull (L = 1 m, displacement 4/9 ρLBT): ten segments
+/// with masses in proportion to the section area 1 − (2x/L)², centres of gravity on z = −0.02 m,
+/// the inertia of uniform rods about y and z; written into the test's build folder.
+std::string wigley_mass_distribution() {
+  const auto path = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / "wigley_segments.csv";
+  std::string csv = "segment,mass_kg,x_cog_m,y_cog_m,z_cog_m,Ixx,Iyy,Izz,Ixz,x_connection_m\n";
+  const double total = 1000.0 * 4.0 / 9.0 * 1.0 * 0.1 * 0.0625;
+  const auto area = [](double x) { return x - 4.0 * x * x * x / 3.0; };  // ∫ 1 − 4x² dx
+  for (int s = 0; s < 10; ++s) {
+    const double a = -0.5 + 0.1 * s, b = a + 0.1;
+    const double m = total * (area(b) - area(a)) / (2.0 / 3.0);
+    const double x_g = (0.5 * (b * b - a * a) - (b * b * b * b - a * a * a * a)) / (area(b) - area(a));
+    csv += fmt::format("S{},{:.17g},{:.17g},0.0,-0.02,{:.17g},{:.17g},{:.17g},0.0,{:.17g}\n", s + 1, m, x_g,
+                       m * 1e-4, m * 0.01 / 12.0, m * 0.01 / 12.0, b);
+  }
+  std::ofstream(path) << csv;
+  return path.string();
+}
+
+// Sectional loads by force summation (issue 10 item 5): a cut at the aft end of the hull holds the
+// whole ship forward of it, so its shear force is the residual of the heave equation and its
+// bending moment (about the cut point on the waterline) that of the pitch equation plus x_c times
+// the heave one: zero to the round-off of the flow's two ways to the same force (the direct
+// generalised force of the dofs and the adjoint one of the load modes). Bound 1e-8 of the
+// restoring force ρgA_wp max|ξ3| (and of C55 max|ξ5| for the moment). The midship cut of the
+// fore–aft symmetric hull: a bending moment far above that round-off.
+TEST(HullWaves, SectionalLoadsAtTheAftEndAreTheResidualsOfTheMotionEquations) {
+  const std::string text = wigley_motions_case("mass_distribution: " + wigley_mass_distribution() +
+                                               "\nsectional_loads: {cuts_x: [-0.5, 0.0]}\n");
+  auto doc = io::CaseDocument::parse(text, "hull_motions.yaml", HYDROFLEX_TEST_BINARY_DIR);
+  auto run = prepare_case(doc);
+  const auto out = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / "hull_motions_sectional_loads";
+  std::filesystem::remove_all(out);
+  (void)run->run(RunContext{out, 0, core::Verbosity::quiet, "hull_motions.yaml"});
+  io::ResultsFile file(out / "results.nc");
+  const auto shear = file.values("vertical_shear_force");
+  const auto bending = file.values("vertical_bending_moment");
+  const auto heave = file.values("motion_heave");
+  const auto pitch = file.values("motion_pitch");
+  ASSERT_EQ(file.shape("vertical_bending_moment"), (std::vector<std::size_t>{heave.size(), 2}));
+  double heave_max = 0.0, pitch_max = 0.0, aft_shear = 0.0, aft_bending = 0.0, mid_bending = 0.0;
+  for (std::size_t n = 0; n < heave.size(); ++n) {
+    heave_max = std::max(heave_max, std::abs(heave[n]));
+    pitch_max = std::max(pitch_max, std::abs(pitch[n]));
+    aft_shear = std::max(aft_shear, std::abs(shear[2 * n]));
+    aft_bending = std::max(aft_bending, std::abs(bending[2 * n]));
+    mid_bending = std::max(mid_bending, std::abs(bending[2 * n + 1]));
+  }
+  const double rho_g = 1000.0 * kGravity;
+  const double force_scale = rho_g * (2.0 / 3.0 * 0.1) * heave_max;                  // ρgA_wp max|ξ3|
+  const double moment_scale = rho_g * (0.1 / 30.0) * pitch_max + 0.5 * force_scale;  // C55 ≈ ρgI_wp
+  std::printf(
+      "Wigley cut at the aft end: max|Q| %.3e N (scale %.3e), max|M| %.3e N m (scale %.3e); "
+      "midship max|M| %.3e N m\n",
+      aft_shear, force_scale, aft_bending, moment_scale, mid_bending);
+  EXPECT_LT(aft_shear, 1e-8 * force_scale);
+  EXPECT_LT(aft_bending, 1e-8 * moment_scale);
+  EXPECT_GT(mid_bending, 1e-3 * moment_scale);
+  const auto rao = file.values("vertical_bending_moment_rao_magnitude");
+  ASSERT_EQ(rao.size(), 2U);
+  EXPECT_GT(rao[1], 0.0);
+  const auto hog = file.values("hogging_peak"), sag = file.values("sagging_peak");
+  EXPECT_GT(hog[1], 0.0);
+  EXPECT_LT(sag[1], 0.0);
+}
+
+TEST(HullWaves, BadSectionalLoadInputNamesTheKey) {
+  const std::string loads = "sectional_loads: {cuts_x: [0.0]}\n";
+  EXPECT_NE(problems_of(wigley_motions_case(loads)).find("mass_distribution"), std::string::npos);
+  const std::string masses = "mass_distribution: " + wigley_mass_distribution() + "\n";
+  EXPECT_NE(
+      problems_of(wigley_motions_case(masses + loads + "nonlinear: {froude_krylov: true, restoring: true}\n"))
+          .find("nonlinear"),
+      std::string::npos);
+  EXPECT_NE(problems_of(wigley_motions_case(masses + "sectional_loads: {cuts_x: [0.7]}\n"))
+                .find("sectional_loads.cuts_x"),
+            std::string::npos);
 }
 
 // Forward speed, bad input: `speed` and `froude_number` together, radiation at speed (not built),

@@ -17,6 +17,7 @@
 
 #include "hydroflex/cases/rankine_case_input.hpp"
 #include "hydroflex/core/log.hpp"
+#include "hydroflex/coupling/ship_section_loads.hpp"
 #include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/rankine/motion_solver.hpp"
 
@@ -24,7 +25,11 @@ namespace hydroflex::cases {
 
 MotionRecords::MotionRecords(io::ResultsWriter& writer, const std::vector<rankine::RigidDof>& dofs,
                              Options options)
-    : writer_(writer), dofs_(dofs), gravity_(options.gravity) {
+    : writer_(writer),
+      dofs_(dofs),
+      gravity_(options.gravity),
+      num_cuts_(options.cuts_x.size()),
+      wave_run_(std::move(options.wave_run)) {
   std::vector<std::string> names;
   for (const auto dof : dofs_) names.emplace_back(rankine::dof_name(dof));
   if (options.waves) frequencies_.emplace(writer_, std::move(options.axes));
@@ -46,6 +51,44 @@ MotionRecords::MotionRecords(io::ResultsWriter& writer, const std::vector<rankin
                                                     "1",
                                                     "|xi_j|/A for translations, |xi_j|/(k A) for rotations"});
     }
+  }
+  if (num_cuts_ > 0) {
+    writer_.add_dimension("cut", num_cuts_);
+    std::vector<std::string> labels;
+    for (const double x : options.cuts_x) labels.push_back(fmt::format("x = {:.6g} m", x));
+    writer_.add_labels("cut", labels);
+    writer_.add_variable({"cut_x", {"cut"}, "m", "x of the sectional-load cuts (hull file frame)"},
+                         options.cuts_x);
+    if (options.waves) {
+      const auto add = [&](std::vector<io::ResultsWriter::VariableId>& ids, const char* name,
+                           const char* units, const char* long_name) {
+        ids.push_back(writer_.add_time_series({name, {"omega", "cut"}, units, long_name}));
+      };
+      add(cut_rao_ids_, "vertical_shear_force_rao_magnitude", "N m-1",
+          "|first harmonic| of the vertical shear force per m of wave amplitude");
+      add(cut_rao_ids_, "vertical_shear_force_rao_phase", "rad",
+          "its phase: Q(t) = Re[A X exp(i omega_e t)] with zeta_I(0,0,t) = A cos omega_e t");
+      add(cut_rao_ids_, "vertical_bending_moment_rao_magnitude", "N m m-1",
+          "|first harmonic| of the vertical bending moment per m of wave amplitude");
+      add(cut_rao_ids_, "vertical_bending_moment_rao_phase", "rad",
+          "its phase: M(t) = Re[A X exp(i omega_e t)] with zeta_I(0,0,t) = A cos omega_e t");
+      add(cut_peak_ids_, "vertical_bending_moment_mean", "N m",
+          "mean wave-induced vertical bending moment over the fit window");
+      add(cut_peak_ids_, "hogging_peak", "N m",
+          "max of the wave-induced vertical bending moment over the fit window (hogging +)");
+      add(cut_peak_ids_, "sagging_peak", "N m",
+          "min of the wave-induced vertical bending moment over the fit window (sagging -)");
+    }
+    cut_series_ids_.push_back(writer_.add_time_series(
+        {"vertical_shear_force",
+         {"time", "cut"},
+         "N",
+         "wave-induced vertical shear force, force summation (fore part on aft part)"}));
+    cut_series_ids_.push_back(writer_.add_time_series({"vertical_bending_moment",
+                                                       {"time", "cut"},
+                                                       "N m",
+                                                       "wave-induced vertical bending moment, force "
+                                                       "summation (hogging +)"}));
   }
   for (std::size_t d = 0; d < dofs_.size(); ++d) {
     const bool rotation = static_cast<int>(dofs_[d]) >= 3;
@@ -82,6 +125,32 @@ void MotionRecords::record(Eigen::Index w, const rankine::MotionResult& so_far) 
     }
     writer_.set(*nondimensional_id_, values);
   }
+  if (num_cuts_ > 0 && wave_run_) {
+    const auto& load = so_far.load[static_cast<std::size_t>(w)];
+    const auto window = rankine::wave_run_steps(*wave_run_, omega);
+    const double encounter = wave_run_->encounter_frequency(omega);
+    std::vector<std::vector<double>> cut_rao(4, std::vector<double>(num_cuts_)),
+        peaks(3, std::vector<double>(num_cuts_));
+    for (std::size_t c = 0; c < num_cuts_; ++c) {
+      for (int part = 0; part < 2; ++part) {  // shear, bending
+        const core::VectorX series = load.row(static_cast<Eigen::Index>(2 * c) + part).transpose();
+        const auto stats = coupling::analyse_section_load(series, wave_run_->time_step, std::abs(encounter),
+                                                          window.fit_first, window.steps);
+        // Re[X e^{iω_e t}] with ω_e < 0 (the wave overtakes the ship) is Re[X̄ e^{i|ω_e|t}].
+        const std::complex<double> x =
+            (encounter < 0.0 ? std::conj(stats.first_harmonic) : stats.first_harmonic) / wave_run_->amplitude;
+        cut_rao[static_cast<std::size_t>(2 * part)][c] = std::abs(x);
+        cut_rao[static_cast<std::size_t>(2 * part + 1)][c] = std::arg(x);
+        if (part == 1) {
+          peaks[0][c] = stats.mean;
+          peaks[1][c] = stats.hogging_peak;
+          peaks[2][c] = stats.sagging_peak;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < cut_rao_ids_.size(); ++i) writer_.set(cut_rao_ids_[i], cut_rao[i]);
+    for (std::size_t i = 0; i < cut_peak_ids_.size(); ++i) writer_.set(cut_peak_ids_[i], peaks[i]);
+  }
   frequencies_->end();
 }
 
@@ -95,6 +164,15 @@ void MotionRecords::write_final(const rankine::MotionResult& result) {
     for (std::size_t d = 0; d < dofs_.size(); ++d) {
       writer_.set(motion_ids_[d], result.motion[d][n]);
       writer_.set(velocity_ids_[d], result.velocity[d][n]);
+    }
+    if (num_cuts_ > 0) {
+      const auto& load = result.load.back();  // the stored run: the decay or the last frequency
+      for (int part = 0; part < 2; ++part) {
+        std::vector<double> values(num_cuts_);
+        for (std::size_t c = 0; c < num_cuts_; ++c)
+          values[c] = load(static_cast<Eigen::Index>(2 * c) + part, n);
+        writer_.set(cut_series_ids_[static_cast<std::size_t>(part)], values);
+      }
     }
     writer_.end_step();
   }

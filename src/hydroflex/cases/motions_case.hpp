@@ -29,7 +29,11 @@ std::unique_ptr<PreparedRun> prepare_motions(io::CaseDocument& doc, io::CaseNode
 /// FrequencyRecords and rao_magnitude/_phase/_re/_im(omega, dof) per frequency (with
 /// `nondimensional_rao`, also rao_nondimensional(omega, dof) = |xi|/A for translations, |xi|/(kA)
 /// for rotations, k = omega^2/g); after the solve added_mass_inf and the motion_<dof>,
-/// velocity_<dof> series of the decay or the last frequency.
+/// velocity_<dof> series of the decay or the last frequency. With cuts (Options::cuts_x): cut_x(cut),
+/// the vertical_shear_force and vertical_bending_moment (time, cut) series of the stored run and per
+/// frequency their first harmonic per unit wave amplitude (…_rao_magnitude, …_rao_phase), the
+/// mean and the hogging_peak / sagging_peak of the bending moment over the fit window (omega, cut;
+/// hogging positive, structure/sectional_loads.hpp).
 class MotionRecords {
  public:
   struct Options {
@@ -37,6 +41,11 @@ class MotionRecords {
     std::vector<FrequencyAxis> axes;  ///< wave runs
     bool nondimensional_rao = false;
     double gravity = core::kGravity;  ///< for k in rao_nondimensional
+    /// Sectional loads (MotionOptions::load_modes from hydroelastic::rigid_section_cut_modes: shear
+    /// and bending per cut): x of the cuts as written (hull file frame; empty: none), and for wave
+    /// runs the run settings (the fit window and encounter frequency of each frequency).
+    std::vector<double> cuts_x;
+    std::optional<rankine::WaveRunOptions> wave_run;
   };
   MotionRecords(io::ResultsWriter& writer, const std::vector<rankine::RigidDof>& dofs, Options options);
   /// FrequencyRecords::resume (wave runs); 0 for a decay.
@@ -55,6 +64,11 @@ class MotionRecords {
   std::optional<io::ResultsWriter::VariableId> nondimensional_id_;
   double gravity_;
   std::vector<io::ResultsWriter::VariableId> motion_ids_, velocity_ids_;
+  std::size_t num_cuts_ = 0;
+  std::optional<rankine::WaveRunOptions> wave_run_;
+  std::vector<io::ResultsWriter::VariableId> cut_rao_ids_;     ///< shear |X|, arg X, bending |X|, arg X
+  std::vector<io::ResultsWriter::VariableId> cut_peak_ids_;    ///< bending mean, hogging, sagging peaks
+  std::vector<io::ResultsWriter::VariableId> cut_series_ids_;  ///< shear, bending (time, cut)
 };
 
 }  // namespace hydroflex::cases

@@ -1,6 +1,6 @@
 # hydroelastic module: the flexible ship coupled in time with the Rankine flow and slamming (issue
 # 12): the hull girder's modes on the hull surface, their generalised restoring, the modal ship.
 # Depends on: core, geometry, waves, rankine, slamming, structure, coupling.
-hydroflex_add_sources(girder_modes.cpp generalized_restoring.cpp modal_ship.cpp modal_slamming.cpp)
+hydroflex_add_sources(girder_modes.cpp generalized_restoring.cpp modal_ship.cpp modal_slamming.cpp cut_loads.cpp)
 hydroflex_add_test(hydroelastic_test LABELS unit hydroelastic)
 hydroflex_add_benchmark(hydroelastic_benchmark)

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -74,9 +75,11 @@ using GroupLoad =
 /// Runs one parity group over `steps` steps from q(0) = q0, q̇(0) = 0 with the wave of frequency
 /// index `frequency` (negative: none); fills motion and velocity (group dofs × steps + 1) and calls
 /// `after_step` (when set) with the steps done in this run.
+/// `generalised_load` (when set) is filled with the load modes' G (load_modes.hpp) at every sample.
 void run_group(ShipFlow& flow, const MatrixX& lhs, const MatrixX& damping, const GroupLoad& load,
                Eigen::Index frequency, const VectorX& q0, long long steps, double dt, MatrixX& motion,
-               MatrixX& velocity, const std::function<void(long long)>& after_step) {
+               MatrixX& velocity, const std::function<void(long long)>& after_step,
+               const LoadModeRows& load_rows, MatrixX* generalised_load) {
   // The velocity-proportional local force −b0 q̇ (forward speed) is taken at t_{n+1} implicitly:
   // (M + a0 + ½Δt b0) q̈^{n+1} = F^{n+1} − b0 v^{n+½}.
   const Eigen::PartialPivLU<MatrixX> start_inertia(lhs);
@@ -87,15 +90,22 @@ void run_group(ShipFlow& flow, const MatrixX& lhs, const MatrixX& damping, const
   VectorX acc = start_inertia.solve(load(flow.force(), flow.froude_krylov_force(), flow.time(), q));
   motion.resize(q0.size(), steps + 1);
   velocity.resize(q0.size(), steps + 1);
+  VectorX load_force;
+  if (generalised_load) {
+    generalised_load->resize(static_cast<Eigen::Index>(flow.load_modes().size()), steps + 1);
+    load_force = flow.load_force();
+  }
   for (long long n = 0;; ++n) {
     motion.col(n) = q;
     velocity.col(n) = v;
+    if (generalised_load) generalised_load->col(n) = load_mode_forces(flow, load_rows, load_force, q, v, acc);
     if (n == steps) break;
     const VectorX v_half = v + 0.5 * dt * acc;
     const VectorX q_half = q + 0.5 * dt * v_half;
     q += dt * v_half;
     auto next = flow.compute(v_half, q_half);
     acc = inertia.solve(load(next.force, next.froude_krylov_force, next.time, q) - damping * v_half);
+    if (generalised_load) load_force = next.load_force;
     flow.commit(std::move(next));
     v = v_half + 0.5 * dt * acc;
     if (!q.allFinite())
@@ -143,6 +153,31 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
                            "the weakly nonlinear loads couple every dof: list dofs of one parity group only "
                            "(surge, heave, pitch for head and following seas)");
   }
+  const auto nl = static_cast<Eigen::Index>(options.load_modes.size());
+  const auto half_parity = [&](DofParity p) {
+    if (!options.fore_aft_symmetric) p.x_plane = Parity::none;
+    return p;
+  };
+  if (nl > 0) {
+    if (options.nonlinear_load)
+      throw core::InputError("", 0, "nonlinear",
+                             "load modes (sectional loads) are not computed with the weakly nonlinear loads");
+    if (options.load_rows.restoring.rows() != nl || options.load_rows.restoring.cols() != 6 ||
+        options.load_rows.inertia.rows() != nl || options.load_rows.inertia.cols() != 6)
+      throw core::InputError("", 0, "load_modes", fmt::format("expected {} x 6 load-mode rows", nl));
+    const auto groups = group_dofs_by_parity(options.dofs, options.fore_aft_symmetric);
+    for (const auto& m : options.load_modes) {
+      const DofParity p = half_parity(m.parity());
+      const bool found = std::any_of(groups.begin(), groups.end(), [&](const DofGroup& g) {
+        return g.parity.x_plane == p.x_plane && g.parity.y_plane == p.y_plane;
+      });
+      if (!found)
+        throw core::InputError("", 0, "dofs",
+                               fmt::format("the load mode {} needs a free dof of its parity (the vertical "
+                                           "plane: heave, pitch)",
+                                           m.name()));
+    }
+  }
   if (options.decay) {
     bool listed = false;
     for (const auto d : options.dofs) listed = listed || d == options.decay->dof;
@@ -177,6 +212,14 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
       VectorX::LinSpaced(stored_steps + 1, 0.0, static_cast<double>(stored_steps) * options.time_step);
   result.motion.assign(static_cast<std::size_t>(nd), VectorX::Zero(stored_steps + 1));
   result.velocity = result.motion;
+  if (nl > 0) {
+    if (options.decay) {
+      result.load.assign(1, MatrixX::Zero(nl, stored_steps + 1));
+    } else {
+      for (Eigen::Index w = 0; w < nw; ++w)
+        result.load.emplace_back(MatrixX::Zero(nl, wave_run_steps(options, result.frequencies[w]).steps + 1));
+    }
+  }
 
   WaveRunOptions wave_options = options;
   if (options.decay) wave_options.frequencies.clear();
@@ -206,7 +249,27 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
       }
     }
     if (!active) continue;  // a decay leaves the other groups at rest
-    ShipFlow flow(body_quarter, free_surface_quarter, rigid_body_modes(dofs), wave_options, true);
+    // The load modes of this group's parity, and their rows against its dofs.
+    std::vector<BodyMode> group_loads;
+    std::vector<Eigen::Index> load_index;  // into options.load_modes
+    for (Eigen::Index l = 0; l < nl; ++l) {
+      const DofParity p = half_parity(options.load_modes[static_cast<std::size_t>(l)].parity());
+      if (p.x_plane != group.parity.x_plane || p.y_plane != group.parity.y_plane) continue;
+      group_loads.push_back(options.load_modes[static_cast<std::size_t>(l)]);
+      load_index.push_back(l);
+    }
+    const auto ngl = static_cast<Eigen::Index>(load_index.size());
+    LoadModeRows load_rows{MatrixX(ngl, ng), MatrixX(ngl, ng)};
+    for (Eigen::Index a = 0; a < ngl; ++a) {
+      for (Eigen::Index b = 0; b < ng; ++b) {
+        const auto l = load_index[static_cast<std::size_t>(a)];
+        const auto j = index[static_cast<std::size_t>(b)];
+        load_rows.restoring(a, b) = options.load_rows.restoring(l, j);
+        load_rows.inertia(a, b) = options.load_rows.inertia(l, j);
+      }
+    }
+    ShipFlow flow(body_quarter, free_surface_quarter, rigid_body_modes(dofs), wave_options, true,
+                  std::move(group_loads));
     result.setup_seconds += flow.setup_seconds();
     result.unknowns = std::max(result.unknowns, flow.unknowns());
     result.stable_time_step = std::min(result.stable_time_step, flow.stable_time_step());
@@ -248,7 +311,12 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
             flow.added_mass_infinite()(a, b);
     }
     const auto march_start = std::chrono::steady_clock::now();
-    MatrixX motion, velocity;
+    MatrixX motion, velocity, generalised_load;
+    MatrixX* const loads = ngl > 0 ? &generalised_load : nullptr;
+    const auto store_loads = [&](std::size_t run) {
+      for (Eigen::Index a = 0; a < ngl; ++a)
+        result.load[run].row(load_index[static_cast<std::size_t>(a)]) = generalised_load.row(a);
+    };
     const auto store = [&]() {
       for (Eigen::Index k = 0; k < ng; ++k) {
         const auto j = static_cast<std::size_t>(group.members[static_cast<std::size_t>(k)]);
@@ -258,9 +326,10 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
     };
     if (options.decay) {
       run_group(flow, lhs, damping, load, -1, q0, stored_steps, options.time_step, motion, velocity,
-                after_step);
+                after_step, load_rows, loads);
       result.steps += stored_steps;
       store();
+      if (loads) store_loads(0);
     } else {
       for (Eigen::Index w = 0; w < nw; ++w) {
         const double omega = result.frequencies[w];
@@ -268,8 +337,10 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
         if (&group == &groups.front())
           warn_if_beyond_echo(options, omega, static_cast<double>(s.steps) * options.time_step, "motions");
         frequency_now = w;
-        run_group(flow, lhs, damping, load, w, q0, s.steps, options.time_step, motion, velocity, after_step);
+        run_group(flow, lhs, damping, load, w, q0, s.steps, options.time_step, motion, velocity, after_step,
+                  load_rows, loads);
         result.steps += s.steps;
+        if (loads) store_loads(static_cast<std::size_t>(w));
         for (Eigen::Index k = 0; k < ng; ++k) {
           const auto j = static_cast<std::size_t>(group.members[static_cast<std::size_t>(k)]);
           const VectorX series = motion.row(k).transpose();

@@ -26,6 +26,7 @@
 #include <optional>
 
 #include "hydroflex/rankine/diffraction_solver.hpp"
+#include "hydroflex/rankine/load_modes.hpp"
 
 namespace hydroflex::rankine {
 
@@ -70,6 +71,13 @@ struct MotionOptions : WaveRunOptions {
   /// as frequency index `frequency` is done for every dof (during the last active parity group's
   /// runs), with the result so far (rao[frequency] is final).
   std::function<void(Eigen::Index frequency, const MotionResult& so_far)> on_frequency_done;
+  /// Load-only modes (ShipFlow's `load_modes`), e.g. the hinge modes of sectional-load cuts
+  /// (hydroelastic::section_cut_modes): their generalised loads by force summation
+  /// (load_modes.hpp) are returned in MotionResult::load. They are computed with the parity group of
+  /// the free dofs that has their parity (there must be one). Not with `nonlinear_load`.
+  std::vector<BodyMode> load_modes;
+  /// Their structural rows, load modes × 6 (dof order surge…yaw, about the origin).
+  LoadModeRows load_rows;
 };
 
 struct MotionResult {
@@ -81,7 +89,11 @@ struct MotionResult {
   VectorX times;                  ///< of the stored run (the decay or the last frequency), s
   std::vector<VectorX> motion;    ///< q_j(t) of the stored run, per dof
   std::vector<VectorX> velocity;  ///< q̇_j(t)
-  MatrixX added_mass_infinite;    ///< a0 (dofs × dofs)
+  /// Per wave run (frequency) or for the decay: the generalised load G of every load mode
+  /// (MotionOptions::load_modes; N or N m) by force summation, load modes × (steps + 1) samples
+  /// from t = 0 every time step. Empty without load modes.
+  std::vector<MatrixX> load;
+  MatrixX added_mass_infinite;  ///< a0 (dofs × dofs)
   double stable_time_step = 0.0;
   long long steps = 0;
   long long unknowns = 0;
