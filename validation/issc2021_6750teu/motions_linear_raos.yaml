@@ -14,6 +14,7 @@ condition: {mass: 312.61, lcg: 2.13, vcg: 0.0717}     # file frame; z_G = 0.256 
 water: {density: 1000.0}
 dofs: [surge, heave, pitch]
 mass_distribution: ../../../shared/validation/issc2021_6750teu_segment_masses.csv
+mass_distribution_offset: {x: 0.0, z: -0.1846}        # the segment file's z is above the keel, the hull's z = 0 the waterline
 springs: {surge: 112.0}
 panels: {stations: 60, girth: 14}
 free_surface: {upstream_lengths: 3.0, downstream_lengths: 3.0, side_lengths: 3.0, damping_lengths: 1.5,

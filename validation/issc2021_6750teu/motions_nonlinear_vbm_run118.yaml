@@ -1,4 +1,8 @@
-# SKELETON — `sectional_loads` is issue 10 item 5 (not a key of the motions kind before it lands).
+# SKELETON — `sectional_loads` with `nonlinear:` is refused (exit 2): the sectional loads of the
+# motions kind are linear for now (docs/user/motions.md "Sectional loads"); the linear VBM of this
+# model is validation/issc2021_6750teu/motions_linear_vbm.yaml. What is missing: the nonlinear
+# pressure integral on the part forward of each cut (NonlinearFroudeKrylov's per-panel loads) in place
+# of the linear Froude-Krylov and restoring rows of the cut modes.
 #
 # ISSC 2021 6750 TEU model (1:65), zero speed, regular head wave lambda = Lpp = 4.41 m, benchmark
 # run 118 (H = 0.22928 m measured, steepness 5.2 %): heave, pitch and the vertical bending moment at
@@ -19,9 +23,10 @@ condition: {mass: 312.61, lcg: 2.13, vcg: 0.0717}
 water: {density: 1000.0}
 dofs: [surge, heave, pitch]
 mass_distribution: ../../../shared/validation/issc2021_6750teu_segment_masses.csv
+mass_distribution_offset: {x: 0.0, z: -0.1846}         # the segment file's z is above the keel
 springs: {surge: 112.0}
 nonlinear: {froude_krylov: true, restoring: true}
-sectional_loads: {cuts_x: [1.90455]}                  # m from AP, file frame (issue 10 item 5)
+sectional_loads: {cuts_x: [1.90455], z_reference: 0.0654}   # m from AP, file frame (issue 10 item 5)
 panels: {stations: 60, girth: 14}
 free_surface: {upstream_lengths: 3.0, downstream_lengths: 3.0, side_lengths: 3.0, damping_lengths: 1.5,
                panels_per_length: 32, num_side: 32}

@@ -315,6 +315,9 @@ struct HullMotionsInput {
   std::vector<rankine::RigidDof> dofs;
   HullMassInput mass;
   std::optional<std::filesystem::path> mass_distribution;  ///< CSV, positions in the hull file frame
+  /// `mass_distribution_offset: {x, z}`: the CSV's origin in the hull file frame (e.g. z = −T when
+  /// its heights are above the keel and the hull file's z = 0 is the waterline).
+  Vec3 mass_offset = Vec3::Zero();
   NonlinearInput nonlinear;
   std::optional<SectionalLoadsInput> sectional_loads;
   std::vector<std::pair<rankine::RigidDof, double>> springs;
@@ -347,7 +350,7 @@ HullBodyModel hull_body_model(const PlacedHullFlow& flow, const HullMotionsInput
     // Positions in the hull file frame, moved with the hull (translation only: no trim, no flip).
     const geometry::MassDistribution file = geometry::read_mass_distribution(*in.mass_distribution);
     const Vec3 origin_file = f.to_file_frame(Vec3(flow.reference_x, 0.0, 0.0));
-    model.distribution = file.translated(-origin_file);
+    model.distribution = file.translated(in.mass_offset - origin_file);
     model.mass = model.distribution->total_mass();
     const Vec3 g = model.distribution->centre_of_gravity();
     g_earth = Vec3(g.x() + flow.reference_x, g.y(), g.z());
@@ -711,6 +714,14 @@ std::unique_ptr<PreparedRun> prepare_hull_motions(io::CaseDocument& doc, io::Cas
   if (in.mass_distribution && root.has("mass")) {
     root.problem("mass",
                  "give either `mass:` or `mass_distribution:` (a CSV of segments or stations), not both");
+  }
+  if (auto offset = root.optional_section("mass_distribution_offset")) {
+    in.mass_offset.x() = offset->number("x", 0.0, io::NumberRange::any(), "m");
+    in.mass_offset.z() = offset->number("z", 0.0, io::NumberRange::any(), "m");
+    offset->finish();
+    if (!in.mass_distribution)
+      root.problem("mass_distribution_offset",
+                   "expected `mass_distribution:` with `mass_distribution_offset`");
   }
   auto nonlinear = root.section("nonlinear");
   in.nonlinear.froude_krylov = nonlinear.boolean("froude_krylov", false);

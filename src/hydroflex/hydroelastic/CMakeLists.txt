@@ -3,4 +3,5 @@
 # Depends on: core, geometry, waves, rankine, slamming, structure, coupling.
 hydroflex_add_sources(girder_modes.cpp generalized_restoring.cpp modal_ship.cpp modal_slamming.cpp cut_loads.cpp)
 hydroflex_add_test(hydroelastic_test LABELS unit hydroelastic)
+hydroflex_add_test(cut_loads_test LABELS unit hydroelastic)
 hydroflex_add_benchmark(hydroelastic_benchmark)
