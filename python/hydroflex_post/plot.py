@@ -565,6 +565,59 @@ def _diffraction_figures(ctx):
     return out
 
 
+def _vbm_time_figure(ctx):
+    """The vertical bending moment per cut over time (hydroelastic and motions runs), or None."""
+    ds, plt = ctx.ds, ctx.plt
+    if "vertical_bending_moment" not in ds or "cut" not in ds.dims or ds.sizes.get("time", 0) < 2:
+        return None
+    time = ds["time"].values
+    cuts = _labels(ds, "cut")
+    fig, axes = _new_figure(plt, len(cuts), row_height=3.0)
+    for ax, k in zip(axes, range(len(cuts))):
+        _plot(ax, time, ds["vertical_bending_moment"].values[:, k], "N m", linewidth=1.6, label="total")
+        if "vertical_bending_moment_without_slamming" in ds:
+            _plot(ax, time, ds["vertical_bending_moment_without_slamming"].values[:, k], "N m", linestyle="--",
+                  linewidth=1.2, label="without slamming")
+        if "whipping_vertical_bending_moment" in ds:
+            _plot(ax, time, ds["whipping_vertical_bending_moment"].values[:, k], "N m", linewidth=0.8,
+                  alpha=0.7, label="whipping (difference)")
+        ax.set_ylabel("VBM [N·m]")
+        ax.set_title(f"cut {cuts[k]} (hogging positive)", fontsize=9, loc="left")
+        ax.grid(True, alpha=0.3)
+        _legend(ax)
+    axes[-1].set_xlabel(_label(ds["time"]))
+    fig.suptitle("vertical bending moment, force summation", fontsize=10)
+    ctx.handled.update(n for n in ("vertical_bending_moment", "vertical_bending_moment_without_slamming",
+                                   "whipping_vertical_bending_moment") if n in ds)
+    return fig
+
+
+def _section_load_rao_figure(ctx):
+    """First harmonics of the sectional loads per unit wave amplitude, per cut (motions of hulls)."""
+    ds, plt = ctx.ds, ctx.plt
+    axis = FrequencyAxis(ctx, wavelength=True)
+    x = axis.convert(np.asarray(ds["omega"].values, dtype=float))
+    order = np.argsort(x)  # the frequencies run in the case's order
+    x = x[order]
+    cuts = _labels(ds, "cut")
+    fig, axes = _new_figure(plt, 2)
+    for name, ax, units, what in (("vertical_bending_moment_rao_magnitude", axes[0], "N m m-1", "|M|/A [N·m/m]"),
+                                  ("vertical_shear_force_rao_magnitude", axes[1], "N m-1", "|Q|/A [N/m]")):
+        for k, cut in enumerate(cuts):
+            _plot(ax, x, ds[name].values[order, k], units, color=f"C{k}", marker=".", linewidth=1.6, label=cut)
+        ax.set_ylabel(what)
+        ax.grid(True, alpha=0.3)
+        _legend(ax)
+    axes[0].set_title("vertical bending moment, first harmonic per unit wave amplitude", fontsize=9, loc="left")
+    axes[1].set_title("vertical shear force, first harmonic per unit wave amplitude", fontsize=9, loc="left")
+    axis.decorate(axes[0], bottom=False)
+    axes[-1].set_xlabel(axis.label)
+    fig.suptitle("sectional loads of the rigid ship (force summation)", fontsize=10)
+    ctx.handled.update(n for n in ds.variables if n.startswith(("vertical_bending_moment_rao",
+                                                                "vertical_shear_force_rao")) or n == "cut_x")
+    return fig
+
+
 def _motions_figures(ctx):
     out = []
     if "rao_magnitude" in ctx.ds:
@@ -579,6 +632,11 @@ def _motions_figures(ctx):
         if fig is not None:
             out.append(("added_mass_inf", fig))
         ctx.handled.add("added_mass_inf")
+    if "vertical_bending_moment_rao_magnitude" in ctx.ds and "cut" in ctx.ds.dims:
+        out.append(("sectional_load_rao", _section_load_rao_figure(ctx)))
+    fig = _vbm_time_figure(ctx)
+    if fig is not None:
+        out.append(("vertical_bending_moment", fig))
     return out
 
 
@@ -713,26 +771,9 @@ def _hydroelastic_figures(ctx):
         return []
     time = ds["time"].values
     out = []
-    if "vertical_bending_moment" in ds and "cut" in ds.dims:
-        cuts = _labels(ds, "cut")
-        fig, axes = _new_figure(plt, len(cuts), row_height=3.0)
-        for ax, k in zip(axes, range(len(cuts))):
-            _plot(ax, time, ds["vertical_bending_moment"].values[:, k], "N m", linewidth=1.6, label="total")
-            if "vertical_bending_moment_without_slamming" in ds:
-                _plot(ax, time, ds["vertical_bending_moment_without_slamming"].values[:, k], "N m", linestyle="--",
-                      linewidth=1.2, label="without slamming")
-            if "whipping_vertical_bending_moment" in ds:
-                _plot(ax, time, ds["whipping_vertical_bending_moment"].values[:, k], "N m", linewidth=0.8,
-                      alpha=0.7, label="whipping (difference)")
-            ax.set_ylabel("VBM [N·m]")
-            ax.set_title(f"cut {cuts[k]} (hogging positive)", fontsize=9, loc="left")
-            ax.grid(True, alpha=0.3)
-            _legend(ax)
-        axes[-1].set_xlabel(_label(ds["time"]))
-        fig.suptitle("vertical bending moment, force summation", fontsize=10)
+    fig = _vbm_time_figure(ctx)
+    if fig is not None:
         out.append(("vertical_bending_moment", fig))
-        ctx.handled.update(n for n in ("vertical_bending_moment", "vertical_bending_moment_without_slamming",
-                                       "whipping_vertical_bending_moment") if n in ds)
     name = "slamming_force_impact" if "slamming_force_impact" in ds else "slamming_force"
     if name in ds and "section" in ds.dims:
         force = np.asarray(ds[name].values, dtype=float)

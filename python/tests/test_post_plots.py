@@ -372,6 +372,35 @@ def test_hydroelastic_vbm_with_and_without_slamming_and_the_slamming_waterfall(t
     assert "whipping_vertical_bending_moment" not in figs
 
 
+def test_motions_sectional_loads_per_frequency_sorted_and_the_vbm_series(tmp_path):
+    path = tmp_path / "results.nc"
+    t = np.linspace(0, 2, 41)
+    omega = [4.3, 3.3, 3.7]  # not in order, as a case may list them
+    with netCDF4.Dataset(path, "w", format="NETCDF4") as nc:
+        nc.createDimension("time", None)
+        tv = nc.createVariable("time", "f8", ("time",))
+        tv.units, tv.long_name = "s", "time"
+        tv[:] = t
+        nc.createDimension("omega", 3)
+        _var(nc, "omega", ("omega",), "rad s-1", "wave frequency", omega)
+        _labels(nc, "cut", ["x = 1.9 m", "x = 2.5 m"])
+        _var(nc, "cut_x", ("cut",), "m", "x of the cuts", [1.9, 2.5])
+        for name, units in (("vertical_bending_moment_rao_magnitude", "N m m-1"),
+                            ("vertical_shear_force_rao_magnitude", "N m-1")):
+            _var(nc, name, ("omega", "cut"), units, name, np.outer(omega, [1.0, 2.0]))
+        _var(nc, "vertical_bending_moment", ("time", "cut"), "N m", "VBM", np.outer(np.sin(t), [1.0, 2.0]))
+        _var(nc, "motion_heave", ("time",), "m", "heave displacement", 0.01 * np.sin(t))
+        nc.case_kind = "motions"
+    figs, _ = _figures(path)
+    rao = _data_axes(figs["sectional_load_rao"])
+    assert len(rao) == 2 and [len(ax.lines) for ax in rao] == [2, 2]
+    assert _units_on(rao[0]) == {"N m m-1"} and _units_on(rao[1]) == {"N m-1"}
+    x = rao[0].lines[0].get_xdata()
+    assert list(x) == sorted(x)  # lambda/L ascending
+    assert len(_data_axes(figs["vertical_bending_moment"])) == 2
+    assert "cut_x" not in figs
+
+
 def test_hydroelastic_sensor_forces_with_their_impact_part_and_the_peak_averages(tmp_path):
     path = tmp_path / "results.nc"
     t = np.linspace(0, 2, 41)

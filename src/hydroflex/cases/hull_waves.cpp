@@ -719,9 +719,10 @@ std::unique_ptr<PreparedRun> prepare_hull_motions(io::CaseDocument& doc, io::Cas
     in.mass_offset.x() = offset->number("x", 0.0, io::NumberRange::any(), "m");
     in.mass_offset.z() = offset->number("z", 0.0, io::NumberRange::any(), "m");
     offset->finish();
-    if (!in.mass_distribution)
+    if (!in.mass_distribution) {
       root.problem("mass_distribution_offset",
                    "expected `mass_distribution:` with `mass_distribution_offset`");
+    }
   }
   auto nonlinear = root.section("nonlinear");
   in.nonlinear.froude_krylov = nonlinear.boolean("froude_krylov", false);

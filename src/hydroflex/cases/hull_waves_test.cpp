@@ -135,13 +135,18 @@ waves: {amplitude: 0.0005, heading_deg: 180, wavelength_ratios: [1.25], ramp_per
 )" + extra;
 }
 
-std::vector<double> run_raos(const std::string& text, const std::string& directory) {
+/// Runs a hull motions case into the test's build folder; returns its results.nc.
+std::filesystem::path run_hull_motions(const std::string& text, const std::string& directory) {
   auto doc = io::CaseDocument::parse(text, "hull_motions.yaml", HYDROFLEX_TEST_BINARY_DIR);
   auto run = prepare_case(doc);
   const auto out = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / directory;
   std::filesystem::remove_all(out);
   (void)run->run(RunContext{out, 0, core::Verbosity::quiet, "hull_motions.yaml"});
-  io::ResultsFile file(out / "results.nc");
+  return out / "results.nc";
+}
+
+std::vector<double> run_raos(const std::string& text, const std::string& directory) {
+  io::ResultsFile file(run_hull_motions(text, directory));
   return file.values("rao_nondimensional");
 }
 
@@ -218,12 +223,7 @@ std::string wigley_mass_distribution() {
 TEST(HullWaves, SectionalLoadsAtTheAftEndAreTheResidualsOfTheMotionEquations) {
   const std::string text = wigley_motions_case("mass_distribution: " + wigley_mass_distribution() +
                                                "\nsectional_loads: {cuts_x: [-0.5, 0.0]}\n");
-  auto doc = io::CaseDocument::parse(text, "hull_motions.yaml", HYDROFLEX_TEST_BINARY_DIR);
-  auto run = prepare_case(doc);
-  const auto out = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / "hull_motions_sectional_loads";
-  std::filesystem::remove_all(out);
-  (void)run->run(RunContext{out, 0, core::Verbosity::quiet, "hull_motions.yaml"});
-  io::ResultsFile file(out / "results.nc");
+  io::ResultsFile file(run_hull_motions(text, "hull_motions_sectional_loads"));
   const auto shear = file.values("vertical_shear_force");
   const auto bending = file.values("vertical_bending_moment");
   const auto heave = file.values("motion_heave");

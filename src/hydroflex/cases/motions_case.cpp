@@ -9,6 +9,7 @@
 #include <cmath>
 #include <complex>
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -60,24 +61,28 @@ MotionRecords::MotionRecords(io::ResultsWriter& writer, const std::vector<rankin
     writer_.add_variable({"cut_x", {"cut"}, "m", "x of the sectional-load cuts (hull file frame)"},
                          options.cuts_x);
     if (options.waves) {
-      const auto add = [&](std::vector<io::ResultsWriter::VariableId>& ids, const char* name,
-                           const char* units, const char* long_name) {
-        ids.push_back(writer_.add_time_series({name, {"omega", "cut"}, units, long_name}));
+      struct Spec {
+        std::vector<io::ResultsWriter::VariableId>* ids;
+        const char* name;
+        const char* units;
+        const char* long_name;
       };
-      add(cut_rao_ids_, "vertical_shear_force_rao_magnitude", "N m-1",
-          "|first harmonic| of the vertical shear force per m of wave amplitude");
-      add(cut_rao_ids_, "vertical_shear_force_rao_phase", "rad",
-          "its phase: Q(t) = Re[A X exp(i omega_e t)] with zeta_I(0,0,t) = A cos omega_e t");
-      add(cut_rao_ids_, "vertical_bending_moment_rao_magnitude", "N m m-1",
-          "|first harmonic| of the vertical bending moment per m of wave amplitude");
-      add(cut_rao_ids_, "vertical_bending_moment_rao_phase", "rad",
-          "its phase: M(t) = Re[A X exp(i omega_e t)] with zeta_I(0,0,t) = A cos omega_e t");
-      add(cut_peak_ids_, "vertical_bending_moment_mean", "N m",
-          "mean wave-induced vertical bending moment over the fit window");
-      add(cut_peak_ids_, "hogging_peak", "N m",
-          "max of the wave-induced vertical bending moment over the fit window (hogging +)");
-      add(cut_peak_ids_, "sagging_peak", "N m",
-          "min of the wave-induced vertical bending moment over the fit window (sagging -)");
+      const char* const phase = "its phase: Re[A X exp(i omega_e t)] with zeta_I(0,0,t) = A cos omega_e t";
+      for (const auto& v : std::initializer_list<Spec>{
+               {&cut_rao_ids_, "vertical_shear_force_rao_magnitude", "N m-1",
+                "|first harmonic| of the vertical shear force per m of wave amplitude"},
+               {&cut_rao_ids_, "vertical_shear_force_rao_phase", "rad", phase},
+               {&cut_rao_ids_, "vertical_bending_moment_rao_magnitude", "N m m-1",
+                "|first harmonic| of the vertical bending moment per m of wave amplitude"},
+               {&cut_rao_ids_, "vertical_bending_moment_rao_phase", "rad", phase},
+               {&cut_peak_ids_, "vertical_bending_moment_mean", "N m",
+                "mean of the vertical bending moment over the fit window"},
+               {&cut_peak_ids_, "hogging_peak", "N m",
+                "max of the vertical bending moment over the fit window"},
+               {&cut_peak_ids_, "sagging_peak", "N m",
+                "min of the vertical bending moment over the fit window (negative: sagging)"}}) {
+        v.ids->push_back(writer_.add_time_series({v.name, {"omega", "cut"}, v.units, v.long_name}));
+      }
     }
     cut_series_ids_.push_back(writer_.add_time_series(
         {"vertical_shear_force",
@@ -132,15 +137,15 @@ void MotionRecords::record(Eigen::Index w, const rankine::MotionResult& so_far) 
     std::vector<std::vector<double>> cut_rao(4, std::vector<double>(num_cuts_)),
         peaks(3, std::vector<double>(num_cuts_));
     for (std::size_t c = 0; c < num_cuts_; ++c) {
-      for (int part = 0; part < 2; ++part) {  // shear, bending
-        const core::VectorX series = load.row(static_cast<Eigen::Index>(2 * c) + part).transpose();
+      for (std::size_t part = 0; part < 2; ++part) {  // shear, bending
+        const core::VectorX series = load.row(static_cast<Eigen::Index>(2 * c + part)).transpose();
         const auto stats = coupling::analyse_section_load(series, wave_run_->time_step, std::abs(encounter),
                                                           window.fit_first, window.steps);
         // Re[X e^{iω_e t}] with ω_e < 0 (the wave overtakes the ship) is Re[X̄ e^{i|ω_e|t}].
         const std::complex<double> x =
             (encounter < 0.0 ? std::conj(stats.first_harmonic) : stats.first_harmonic) / wave_run_->amplitude;
-        cut_rao[static_cast<std::size_t>(2 * part)][c] = std::abs(x);
-        cut_rao[static_cast<std::size_t>(2 * part + 1)][c] = std::arg(x);
+        cut_rao[2 * part][c] = std::abs(x);
+        cut_rao[2 * part + 1][c] = std::arg(x);
         if (part == 1) {
           peaks[0][c] = stats.mean;
           peaks[1][c] = stats.hogging_peak;
@@ -167,11 +172,11 @@ void MotionRecords::write_final(const rankine::MotionResult& result) {
     }
     if (num_cuts_ > 0) {
       const auto& load = result.load.back();  // the stored run: the decay or the last frequency
-      for (int part = 0; part < 2; ++part) {
+      for (std::size_t part = 0; part < 2; ++part) {
         std::vector<double> values(num_cuts_);
         for (std::size_t c = 0; c < num_cuts_; ++c)
-          values[c] = load(static_cast<Eigen::Index>(2 * c) + part, n);
-        writer_.set(cut_series_ids_[static_cast<std::size_t>(part)], values);
+          values[c] = load(static_cast<Eigen::Index>(2 * c + part), n);
+        writer_.set(cut_series_ids_[part], values);
       }
     }
     writer_.end_step();

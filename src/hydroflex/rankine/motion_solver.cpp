@@ -159,23 +159,26 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
     return p;
   };
   if (nl > 0) {
-    if (options.nonlinear_load)
+    if (options.nonlinear_load) {
       throw core::InputError("", 0, "nonlinear",
                              "load modes (sectional loads) are not computed with the weakly nonlinear loads");
+    }
     if (options.load_rows.restoring.rows() != nl || options.load_rows.restoring.cols() != 6 ||
-        options.load_rows.inertia.rows() != nl || options.load_rows.inertia.cols() != 6)
+        options.load_rows.inertia.rows() != nl || options.load_rows.inertia.cols() != 6) {
       throw core::InputError("", 0, "load_modes", fmt::format("expected {} x 6 load-mode rows", nl));
+    }
     const auto groups = group_dofs_by_parity(options.dofs, options.fore_aft_symmetric);
     for (const auto& m : options.load_modes) {
       const DofParity p = half_parity(m.parity());
       const bool found = std::any_of(groups.begin(), groups.end(), [&](const DofGroup& g) {
         return g.parity.x_plane == p.x_plane && g.parity.y_plane == p.y_plane;
       });
-      if (!found)
+      if (!found) {
         throw core::InputError("", 0, "dofs",
                                fmt::format("the load mode {} needs a free dof of its parity (the vertical "
                                            "plane: heave, pitch)",
                                            m.name()));
+      }
     }
   }
   if (options.decay) {
