@@ -424,30 +424,36 @@ HullBodyModel hull_body_model(const PlacedHullFlow& flow, const HullMotionsInput
   return model;
 }
 
-/// The hinge modes of the sectional-load cuts and their rows (hydroelastic/cut_loads.hpp) in the
-/// frame of the flow (origin at the reference point). Throws core::InputError on
-/// sectional_loads.cuts_x for a cut outside the hull's length.
-hydroelastic::RigidCutLoadModes section_cut_modes_of(const PlacedHullFlow& flow, const HullBodyModel& model,
-                                                     const SectionalLoadsInput& in,
-                                                     const std::string& case_file) {
-  const Vec3 origin_file = flow.floating.to_file_frame(Vec3(flow.reference_x, 0.0, 0.0));
-  // The hull's length (the whole hull file, placed), in the flow's frame.
-  const auto box = flow.floating.placed.bounding_box();
-  const double x_min = box.min.x() - flow.reference_x, x_max = box.max.x() - flow.reference_x;
-  std::vector<double> cuts;
+/// Throws core::InputError on sectional_loads.cuts_x for a cut outside the hull's length (the whole
+/// hull file, as placed, in the hull file frame).
+void check_cuts_on_hull(const FloatingHull& hull, const SectionalLoadsInput& in,
+                        const std::string& case_file) {
+  const auto box = hull.placed.bounding_box();
+  const double a = hull.to_file_frame(box.min).x(), b = hull.to_file_frame(box.max).x();
+  const double x_min = std::min(a, b), x_max = std::max(a, b);
+  // Round-off of the frame shifts: a cut given at the hull's end is on it.
+  const double slack = 1e-9 * (x_max - x_min);
   std::vector<core::InputProblem> problems;
   for (const double x : in.cuts_x) {
-    cuts.push_back(x - origin_file.x());
-    // Round-off of the frame shift: a cut given at the hull's end is on it.
-    const double slack = 1e-9 * (x_max - x_min);
-    if (cuts.back() < x_min - slack || cuts.back() > x_max + slack) {
-      problems.push_back({case_file, in.line, 0, "sectional_loads.cuts_x",
-                          fmt::format("expected cuts on the hull, x = {:.6g} to {:.6g} m (hull file frame), "
-                                      "found {:.6g} m",
-                                      x_min + origin_file.x(), x_max + origin_file.x(), x)});
+    if (x < x_min - slack || x > x_max + slack) {
+      problems.push_back(
+          {case_file, in.line, 0, "sectional_loads.cuts_x",
+           fmt::format("expected cuts on the hull, x = {:.6g} to {:.6g} m (hull file frame), found {:.6g} m",
+                       x_min, x_max, x)});
     }
   }
   if (!problems.empty()) throw core::InputError(std::move(problems));
+}
+
+/// The hinge modes of the sectional-load cuts and their rows (hydroelastic/cut_loads.hpp) in the
+/// frame of the flow (origin at the reference point); check_cuts_on_hull first.
+hydroelastic::RigidCutLoadModes section_cut_modes_of(const PlacedHullFlow& flow, const HullBodyModel& model,
+                                                     const SectionalLoadsInput& in,
+                                                     const std::string& case_file) {
+  check_cuts_on_hull(flow.floating, in, case_file);
+  const Vec3 origin_file = flow.floating.to_file_frame(Vec3(flow.reference_x, 0.0, 0.0));
+  std::vector<double> cuts;
+  for (const double x : in.cuts_x) cuts.push_back(x - origin_file.x());
   const double z_reference = in.z_reference ? *in.z_reference - origin_file.z() : 0.0;
   return hydroelastic::rigid_section_cut_modes(flow.setup.body, cuts, z_reference, *model.distribution,
                                                flow.setup.options.density, flow.setup.options.gravity);
@@ -620,8 +626,9 @@ class HullMotionsRun final : public PreparedRun {
   [[nodiscard]] bool can_resume() const override { return !input_.decay; }
 
   void check_inputs() const override {
-    (void)float_hull(input_.rankine.hull, input_.rankine.condition, input_.rankine.water);
+    const FloatingHull hull = float_hull(input_.rankine.hull, input_.rankine.condition, input_.rankine.water);
     if (input_.mass_distribution) (void)geometry::read_mass_distribution(*input_.mass_distribution);
+    if (input_.sectional_loads) check_cuts_on_hull(hull, *input_.sectional_loads, input_.case_file);
   }
 
   std::vector<std::string> check_report() const override {

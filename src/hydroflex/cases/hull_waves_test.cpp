@@ -266,6 +266,20 @@ TEST(HullWaves, BadSectionalLoadInputNamesTheKey) {
   EXPECT_NE(problems_of(wigley_motions_case(masses + "sectional_loads: {cuts_x: [0.7]}\n"))
                 .find("sectional_loads.cuts_x"),
             std::string::npos);
+  // `hydroflex check` finds the cut outside the hull too (check_inputs, before any flow is built).
+  auto doc = io::CaseDocument::parse(wigley_motions_case(masses + "sectional_loads: {cuts_x: [-0.52]}\n"),
+                                     "hull_motions.yaml", HYDROFLEX_TEST_BINARY_DIR);
+  auto run = prepare_case(doc);
+  ASSERT_TRUE(run);
+  try {
+    run->check_inputs();
+    ADD_FAILURE() << "no error for a cut aft of the hull";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sectional_loads.cuts_x"), std::string::npos);
+  }
+  EXPECT_NE(
+      problems_of(wigley_motions_case("mass_distribution_offset: {z: -0.1}\n")).find("mass_distribution"),
+      std::string::npos);
 }
 
 // Forward speed, bad input: `speed` and `froude_number` together, radiation at speed (not built),
