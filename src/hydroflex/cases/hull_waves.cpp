@@ -424,6 +424,20 @@ HullBodyModel hull_body_model(const PlacedHullFlow& flow, const HullMotionsInput
   return model;
 }
 
+/// Cut positions in the flow's frame (origin at the reference point).
+struct CutsInFlowFrame {
+  std::vector<double> x;
+  double z_reference = 0.0;
+};
+
+CutsInFlowFrame cuts_in_flow_frame(const PlacedHullFlow& flow, const SectionalLoadsInput& in) {
+  const Vec3 origin_file = flow.floating.to_file_frame(Vec3(flow.reference_x, 0.0, 0.0));
+  CutsInFlowFrame cuts;
+  for (const double x : in.cuts_x) cuts.x.push_back(x - origin_file.x());
+  cuts.z_reference = in.z_reference ? *in.z_reference - origin_file.z() : 0.0;
+  return cuts;
+}
+
 /// Throws core::InputError on sectional_loads.cuts_x for a cut outside the hull's length (the whole
 /// hull file, as placed, in the hull file frame).
 void check_cuts_on_hull(const FloatingHull& hull, const SectionalLoadsInput& in,
@@ -451,13 +465,67 @@ hydroelastic::RigidCutLoadModes section_cut_modes_of(const PlacedHullFlow& flow,
                                                      const SectionalLoadsInput& in,
                                                      const std::string& case_file) {
   check_cuts_on_hull(flow.floating, in, case_file);
-  const Vec3 origin_file = flow.floating.to_file_frame(Vec3(flow.reference_x, 0.0, 0.0));
-  std::vector<double> cuts;
-  for (const double x : in.cuts_x) cuts.push_back(x - origin_file.x());
-  const double z_reference = in.z_reference ? *in.z_reference - origin_file.z() : 0.0;
-  return hydroelastic::rigid_section_cut_modes(flow.setup.body, cuts, z_reference, *model.distribution,
+  const auto cuts = cuts_in_flow_frame(flow, in);
+  return hydroelastic::rigid_section_cut_modes(flow.setup.body, cuts.x, cuts.z_reference, *model.distribution,
                                                flow.setup.options.density, flow.setup.options.gravity);
 }
+
+/// The weakly nonlinear loads on the hinge modes of the cuts (docs/theory/rankine.md §14): per cut
+/// the vertical force and the moment about (x_c, 0, z_ref) of the pressure on the wetted panels
+/// forward of the cut (by their position at rest: a panel straddling a cut goes whole to one side)
+/// and of the weight of the elements forward of it at their displaced centres of gravity, the
+/// still-water value (at rest, no wave) subtracted: the wave-induced part, as in the linear run.
+class NonlinearCutLoads {
+ public:
+  NonlinearCutLoads(const rankine::NonlinearFroudeKrylov& nonlinear, const geometry::MassDistribution& masses,
+                    CutsInFlowFrame cuts, double gravity)
+      : cuts_(std::move(cuts)), gravity_(gravity) {
+    const auto& hull = nonlinear.hull();
+    for (std::size_t p = 0; p < hull.num_panels(); ++p) panel_x_.push_back(hull.panel(p).centroid.x());
+    for (const auto& e : masses.elements()) elements_.push_back({e.mass, e.centre_of_gravity});
+    still_water_ = core::VectorX::Zero(2 * static_cast<Eigen::Index>(cuts_.x.size()));
+    const std::array<double, 6> rest{};
+    still_water_ = raw(nonlinear.compute(rest, 0.0, nullptr), rest);
+  }
+  [[nodiscard]] std::size_t size() const { return 2 * cuts_.x.size(); }
+  [[nodiscard]] const core::VectorX& still_water() const { return still_water_; }
+  /// Shear and bending per cut (wave-induced) of `loads` at the motions `motions`.
+  [[nodiscard]] core::VectorX wave_induced(const rankine::NonlinearFroudeKrylovLoads& loads,
+                                           const std::array<double, 6>& motions) const {
+    return raw(loads, motions) - still_water_;
+  }
+
+ private:
+  [[nodiscard]] core::VectorX raw(const rankine::NonlinearFroudeKrylovLoads& loads,
+                                  const std::array<double, 6>& motions) const {
+    core::VectorX g = core::VectorX::Zero(static_cast<Eigen::Index>(size()));
+    const auto pose = geometry::RigidTransform::from_motions(motions);
+    for (std::size_t c = 0; c < cuts_.x.size(); ++c) {
+      const Vec3 cut(cuts_.x[c], 0.0, cuts_.z_reference);
+      const auto add = [&](const Vec3& point, const Vec3& force, double moment_y) {
+        g[static_cast<Eigen::Index>(2 * c)] += force.z();
+        g[static_cast<Eigen::Index>(2 * c + 1)] += (point - cut).cross(force).y() + moment_y;
+      };
+      for (const auto& p : loads.panels) {
+        if (panel_x_[p.source_panel] > cuts_.x[c]) add(p.centroid, p.force, p.moment.y());
+      }
+      for (const auto& e : elements_) {
+        if (e.position.x() > cuts_.x[c]) add(pose.apply(e.position), Vec3(0.0, 0.0, -e.mass * gravity_), 0.0);
+      }
+    }
+    return g;
+  }
+
+  struct Element {
+    double mass = 0.0;
+    Vec3 position = Vec3::Zero();  ///< at rest
+  };
+  CutsInFlowFrame cuts_;
+  double gravity_;
+  std::vector<double> panel_x_;  ///< at rest, per hull panel
+  std::vector<Element> elements_;
+  core::VectorX still_water_;
+};
 
 class HullMotionsRun final : public PreparedRun {
  public:
@@ -519,6 +587,7 @@ class HullMotionsRun final : public PreparedRun {
     // Weakly nonlinear Froude–Krylov and restoring on the full hull up to the deck, plus the weight
     // at the displaced centre of gravity; the incident wave ramped as the flow's.
     std::unique_ptr<rankine::NonlinearFroudeKrylov> nonlinear;
+    std::unique_ptr<NonlinearCutLoads> cut_loads;  // the nonlinear loads on the cuts' hinge modes
     std::vector<waves::AiryWave> incident;
     if (input_.nonlinear.active()) {
       rankine::NonlinearFroudeKrylovOptions nl;
@@ -536,7 +605,11 @@ class HullMotionsRun final : public PreparedRun {
       const double weight = model.mass * gravity;
       const Vec3 cog = model.cog;
       const double ramp_periods = options.ramp_periods;
-      options.nonlinear_load = [&nonlinear, &incident, weight, cog, ramp_periods](
+      if (input_.sectional_loads) {
+        cut_loads = std::make_unique<NonlinearCutLoads>(
+            *nonlinear, *model.distribution, cuts_in_flow_frame(flow, *input_.sectional_loads), gravity);
+      }
+      options.nonlinear_load = [&nonlinear, &incident, &cut_loads, weight, cog, ramp_periods](
                                    Eigen::Index frequency, double time, const core::VectorX& q) {
         const std::array<double, 6> motions{q[0], q[1], q[2], q[3], q[4], q[5]};
         std::optional<waves::RampedWave> wave;
@@ -545,12 +618,14 @@ class HullMotionsRun final : public PreparedRun {
           wave.emplace(base, ramp_periods * 2.0 * core::kPi / std::abs(base.encounter_frequency()));
         }
         const auto loads = nonlinear->compute(motions, time, wave ? &*wave : nullptr);
-        core::VectorX f(6);
+        core::VectorX f(6 + static_cast<Eigen::Index>(cut_loads ? cut_loads->size() : 0));
         for (std::size_t k = 0; k < 6; ++k) f[static_cast<Eigen::Index>(k)] = loads.generalised_force[k];
         const Vec3 g = geometry::RigidTransform::from_motions(motions).apply(cog);
         const Vec3 force(0.0, 0.0, -weight);
         f.segment<3>(0) += force;
         f.segment<3>(3) += g.cross(force);
+        if (cut_loads)
+          f.tail(static_cast<Eigen::Index>(cut_loads->size())) = cut_loads->wave_induced(loads, motions);
         return f;
       };
     }
@@ -568,6 +643,25 @@ class HullMotionsRun final : public PreparedRun {
     }
     if (progress) progress->finish();
     records.write_final(result);
+    if (cut_loads) {
+      // The still-water loads that the nonlinear run subtracts (its series are wave-induced).
+      const core::VectorX& still = cut_loads->still_water();
+      std::vector<double> shear, bending;
+      for (Eigen::Index c = 0; 2 * c < still.size(); ++c) {
+        shear.push_back(still[2 * c]);
+        bending.push_back(still[2 * c + 1]);
+      }
+      writer.add_variable({"still_water_vertical_shear_force",
+                           {"cut"},
+                           "N",
+                           "calm-water shear force of the hull at rest (nonlinear pressure and weight)"},
+                          shear);
+      writer.add_variable({"still_water_vertical_bending_moment",
+                           {"cut"},
+                           "N m",
+                           "calm-water bending moment of the hull at rest (hogging +)"},
+                          bending);
+    }
     write_hull_scalars(writer, flow, {});
     writer.add_variable({"mass", {}, "kg", "mass of the hull"}, {model.mass});
     writer.add_variable(
@@ -754,11 +848,6 @@ std::unique_ptr<PreparedRun> prepare_hull_motions(io::CaseDocument& doc, io::Cas
       root.problem("sectional_loads",
                    "expected `mass_distribution:` (a CSV of segments or stations) with `sectional_loads`: "
                    "the loads sum the inertia and weight of the mass forward of each cut");
-    }
-    if (in.nonlinear.active()) {
-      root.problem("sectional_loads",
-                   "sectional loads with `nonlinear:` are not built yet (the nonlinear pressure on the part "
-                   "forward of each cut); run them linear (remove the `nonlinear:` block)");
     }
     in.sectional_loads = std::move(sl);
   }

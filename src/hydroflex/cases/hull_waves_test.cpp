@@ -255,14 +255,50 @@ TEST(HullWaves, SectionalLoadsAtTheAftEndAreTheResidualsOfTheMotionEquations) {
   EXPECT_LT(sag[1], 0.0);
 }
 
+// With the weakly nonlinear Froude–Krylov and restoring the hinge modes take the nonlinear pressure
+// on the fore part and the weight of its masses at their displaced positions (rankine.md §14):
+// at the aft end that is the heave and pitch equations again, so Q and M there stay at the constant
+// that the still-water subtraction leaves (the masses' imbalance with the displacement of the
+// meshed hull) to round-off (1e-8 of the restoring-force scale); at 0.05 % of L the VBM first
+// harmonics amidships and at x = 0.2 m reproduce the linear run within 2 % (the bound of the RAO
+// test above: O(A/T) plus the two meshes' quadratures).
+TEST(HullWaves, WeaklyNonlinearSectionalLoadsCloseAtTheEndsAndReproduceTheLinearOnesAtSmallAmplitude) {
+  const std::string keys =
+      "mass_distribution: " + wigley_mass_distribution() + "\nsectional_loads: {cuts_x: [-0.5, 0.0, 0.2]}\n";
+  io::ResultsFile linear(run_hull_motions(wigley_motions_case(keys), "hull_motions_loads_linear"));
+  io::ResultsFile nonlinear(
+      run_hull_motions(wigley_motions_case(keys + "nonlinear: {froude_krylov: true, restoring: true}\n"),
+                       "hull_motions_loads_nl"));
+  const auto shear = nonlinear.values("vertical_shear_force");
+  const auto bending = nonlinear.values("vertical_bending_moment");
+  const auto heave = nonlinear.values("motion_heave");
+  double heave_max = 0.0, shear_change = 0.0, bending_change = 0.0;
+  for (std::size_t n = 0; n < heave.size(); ++n) {
+    heave_max = std::max(heave_max, std::abs(heave[n]));
+    shear_change = std::max(shear_change, std::abs(shear[3 * n] - shear[0]));
+    bending_change = std::max(bending_change, std::abs(bending[3 * n] - bending[0]));
+  }
+  const double force_scale = 1000.0 * kGravity * (2.0 / 3.0 * 0.1) * heave_max;  // ρgA_wp max|ξ3|
+  const auto rao_linear = linear.values("vertical_bending_moment_rao_magnitude");
+  const auto rao_nonlinear = nonlinear.values("vertical_bending_moment_rao_magnitude");
+  ASSERT_EQ(rao_nonlinear.size(), 3U);
+  std::printf(
+      "Wigley nonlinear sectional loads: aft-end Q, M constant to %.3e N, %.3e N m (scale %.3e N); VBM/A "
+      "amidships %.5f vs linear %.5f (%+.2f %%), at x = 0.2 m %.5f vs %.5f (%+.2f %%)\n",
+      shear_change, bending_change, force_scale, rao_nonlinear[1], rao_linear[1],
+      100 * (rao_nonlinear[1] / rao_linear[1] - 1), rao_nonlinear[2], rao_linear[2],
+      100 * (rao_nonlinear[2] / rao_linear[2] - 1));
+  EXPECT_LT(shear_change, 1e-8 * force_scale);
+  EXPECT_LT(bending_change, 1e-8 * force_scale);
+  EXPECT_NEAR(rao_nonlinear[1] / rao_linear[1], 1.0, 0.02);
+  EXPECT_NEAR(rao_nonlinear[2] / rao_linear[2], 1.0, 0.02);
+  EXPECT_EQ(nonlinear.values("still_water_vertical_bending_moment").size(), 3U);
+}
+
 TEST(HullWaves, BadSectionalLoadInputNamesTheKey) {
   const std::string loads = "sectional_loads: {cuts_x: [0.0]}\n";
   EXPECT_NE(problems_of(wigley_motions_case(loads)).find("mass_distribution"), std::string::npos);
   const std::string masses = "mass_distribution: " + wigley_mass_distribution() + "\n";
-  EXPECT_NE(
-      problems_of(wigley_motions_case(masses + loads + "nonlinear: {froude_krylov: true, restoring: true}\n"))
-          .find("nonlinear"),
-      std::string::npos);
   EXPECT_NE(problems_of(wigley_motions_case(masses + "sectional_loads: {cuts_x: [0.7]}\n"))
                 .find("sectional_loads.cuts_x"),
             std::string::npos);

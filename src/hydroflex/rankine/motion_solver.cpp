@@ -75,11 +75,13 @@ using GroupLoad =
 /// Runs one parity group over `steps` steps from q(0) = q0, q̇(0) = 0 with the wave of frequency
 /// index `frequency` (negative: none); fills motion and velocity (group dofs × steps + 1) and calls
 /// `after_step` (when set) with the steps done in this run.
-/// `generalised_load` (when set) is filled with the load modes' G (load_modes.hpp) at every sample.
+/// `generalised_load` (when set) is filled with the load modes' G (load_modes.hpp) at every sample;
+/// with `nonlinear_part` (the load modes' weakly nonlinear load, set by `load` at each state) it
+/// replaces their linear Froude–Krylov force (and `load_rows` then hold no restoring).
 void run_group(ShipFlow& flow, const MatrixX& lhs, const MatrixX& damping, const GroupLoad& load,
                Eigen::Index frequency, const VectorX& q0, long long steps, double dt, MatrixX& motion,
                MatrixX& velocity, const std::function<void(long long)>& after_step,
-               const LoadModeRows& load_rows, MatrixX* generalised_load) {
+               const LoadModeRows& load_rows, MatrixX* generalised_load, const VectorX* nonlinear_part) {
   // The velocity-proportional local force −b0 q̇ (forward speed) is taken at t_{n+1} implicitly:
   // (M + a0 + ½Δt b0) q̈^{n+1} = F^{n+1} − b0 v^{n+½}.
   const Eigen::PartialPivLU<MatrixX> start_inertia(lhs);
@@ -91,9 +93,13 @@ void run_group(ShipFlow& flow, const MatrixX& lhs, const MatrixX& damping, const
   motion.resize(q0.size(), steps + 1);
   velocity.resize(q0.size(), steps + 1);
   VectorX load_force;
+  const auto effective = [&](const VectorX& force, const VectorX& froude_krylov) -> VectorX {
+    if (!nonlinear_part) return force;
+    return force - froude_krylov + *nonlinear_part;
+  };
   if (generalised_load) {
     generalised_load->resize(static_cast<Eigen::Index>(flow.load_modes().size()), steps + 1);
-    load_force = flow.load_force();
+    load_force = effective(flow.load_force(), flow.load_froude_krylov_force());
   }
   for (long long n = 0;; ++n) {
     motion.col(n) = q;
@@ -105,7 +111,7 @@ void run_group(ShipFlow& flow, const MatrixX& lhs, const MatrixX& damping, const
     q += dt * v_half;
     auto next = flow.compute(v_half, q_half);
     acc = inertia.solve(load(next.force, next.froude_krylov_force, next.time, q) - damping * v_half);
-    if (generalised_load) load_force = next.load_force;
+    if (generalised_load) load_force = effective(next.load_force, next.load_froude_krylov_force);
     flow.commit(std::move(next));
     v = v_half + 0.5 * dt * acc;
     if (!q.allFinite())
@@ -159,10 +165,6 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
     return p;
   };
   if (nl > 0) {
-    if (options.nonlinear_load) {
-      throw core::InputError("", 0, "nonlinear",
-                             "load modes (sectional loads) are not computed with the weakly nonlinear loads");
-    }
     if (options.load_rows.restoring.rows() != nl || options.load_rows.restoring.cols() != 6 ||
         options.load_rows.inertia.rows() != nl || options.load_rows.inertia.cols() != 6) {
       throw core::InputError("", 0, "load_modes", fmt::format("expected {} x 6 load-mode rows", nl));
@@ -267,7 +269,8 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
       for (Eigen::Index b = 0; b < ng; ++b) {
         const auto l = load_index[static_cast<std::size_t>(a)];
         const auto j = index[static_cast<std::size_t>(b)];
-        load_rows.restoring(a, b) = options.load_rows.restoring(l, j);
+        // The weakly nonlinear loads replace the linear restoring rows as they replace −C q.
+        load_rows.restoring(a, b) = options.nonlinear_load ? 0.0 : options.load_rows.restoring(l, j);
         load_rows.inertia(a, b) = options.load_rows.inertia(l, j);
       }
     }
@@ -296,13 +299,17 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
             options.body.springs(index[static_cast<std::size_t>(a)], index[static_cast<std::size_t>(b)]);
     }
     Eigen::Index frequency_now = -1;
+    VectorX nonlinear_part = VectorX::Zero(ngl);  // the load modes' nonlinear load at the last state
     const GroupLoad load = [&](const VectorX& force, const VectorX& froude_krylov, double time,
                                const VectorX& q) -> VectorX {
       if (!options.nonlinear_load) return force - stiffness * q;
       VectorX q6 = VectorX::Zero(6);
       for (Eigen::Index k = 0; k < ng; ++k) q6[index[static_cast<std::size_t>(k)]] = q[k];
       const VectorX all = options.nonlinear_load(frequency_now, time, q6);
-      HYDROFLEX_VERIFY(all.size() == 6, "nonlinear_load must return 6 generalised forces");
+      HYDROFLEX_VERIFY(all.size() == 6 + nl,
+                       "nonlinear_load must return 6 generalised forces and one per load mode");
+      for (Eigen::Index a = 0; a < ngl; ++a)
+        nonlinear_part[a] = all[6 + load_index[static_cast<std::size_t>(a)]];
       VectorX g(ng);
       for (Eigen::Index k = 0; k < ng; ++k) g[k] = all[index[static_cast<std::size_t>(k)]];
       return force - froude_krylov - (springs + flow.local_restoring()) * q + g;
@@ -316,6 +323,7 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
     const auto march_start = std::chrono::steady_clock::now();
     MatrixX motion, velocity, generalised_load;
     MatrixX* const loads = ngl > 0 ? &generalised_load : nullptr;
+    const VectorX* const nonlinear_loads = options.nonlinear_load ? &nonlinear_part : nullptr;
     const auto store_loads = [&](std::size_t run) {
       for (Eigen::Index a = 0; a < ngl; ++a)
         result.load[run].row(load_index[static_cast<std::size_t>(a)]) = generalised_load.row(a);
@@ -329,7 +337,7 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
     };
     if (options.decay) {
       run_group(flow, lhs, damping, load, -1, q0, stored_steps, options.time_step, motion, velocity,
-                after_step, load_rows, loads);
+                after_step, load_rows, loads, nonlinear_loads);
       result.steps += stored_steps;
       store();
       if (loads) store_loads(0);
@@ -341,7 +349,7 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
           warn_if_beyond_echo(options, omega, static_cast<double>(s.steps) * options.time_step, "motions");
         frequency_now = w;
         run_group(flow, lhs, damping, load, w, q0, s.steps, options.time_step, motion, velocity, after_step,
-                  load_rows, loads);
+                  load_rows, loads, nonlinear_loads);
         result.steps += s.steps;
         if (loads) store_loads(static_cast<std::size_t>(w));
         for (Eigen::Index k = 0; k < ng; ++k) {

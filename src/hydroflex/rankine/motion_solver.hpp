@@ -65,7 +65,9 @@ struct MotionOptions : WaveRunOptions {
   /// index (−1 for a decay), t and the six motions (dofs that are not free are 0) and returns the
   /// six generalised forces (N, N m, about the origin) that **replace** the flow's linear
   /// Froude–Krylov force and the linear restoring −C q (the springs stay). The free dofs must then
-  /// form one parity group (the nonlinear load couples them all).
+  /// form one parity group (the nonlinear load couples them all). With `load_modes` it returns one
+  /// more value per load mode: their generalised force of the same loads, which replaces their
+  /// linear Froude–Krylov force and restoring rows likewise.
   std::function<VectorX(Eigen::Index frequency, double time, const VectorX& motions)> nonlinear_load;
   /// Incremental results (optional, wave runs only): called once per frequency, in order, as soon
   /// as frequency index `frequency` is done for every dof (during the last active parity group's
@@ -74,7 +76,7 @@ struct MotionOptions : WaveRunOptions {
   /// Load-only modes (ShipFlow's `load_modes`), e.g. the hinge modes of sectional-load cuts
   /// (hydroelastic::section_cut_modes): their generalised loads by force summation
   /// (load_modes.hpp) are returned in MotionResult::load. They are computed with the parity group of
-  /// the free dofs that has their parity (there must be one). Not with `nonlinear_load`.
+  /// the free dofs that has their parity (there must be one).
   std::vector<BodyMode> load_modes;
   /// Their structural rows, load modes × 6 (dof order surge…yaw, about the origin).
   LoadModeRows load_rows;

@@ -110,12 +110,22 @@ std::vector<VectorX> ShipFlow::group_forces() const {
 }
 
 VectorX ShipFlow::froude_krylov_force() const {
+  VectorX moving, loads;
+  gather(group_froude_krylov_forces(), moving, loads);
+  return moving;
+}
+
+VectorX ShipFlow::load_froude_krylov_force() const {
+  VectorX moving, loads;
+  gather(group_froude_krylov_forces(), moving, loads);
+  return loads;
+}
+
+std::vector<VectorX> ShipFlow::group_froude_krylov_forces() const {
   std::vector<VectorX> parts;
   parts.reserve(flows_.size());
   for (const auto& flow : flows_) parts.push_back(flow->froude_krylov_force());
-  VectorX moving, loads;
-  gather(parts, moving, loads);
-  return moving;
+  return parts;
 }
 
 ShipFlow::Step ShipFlow::compute(const VectorX& velocity, const VectorX& displacement) const {
@@ -142,8 +152,7 @@ ShipFlow::Step ShipFlow::compute(const VectorX& velocity, const VectorX& displac
     froude_krylov.push_back(step.groups.back().froude_krylov_force);
   }
   gather(force, step.force, step.load_force);
-  VectorX unused;
-  gather(froude_krylov, step.froude_krylov_force, unused);
+  gather(froude_krylov, step.froude_krylov_force, step.load_froude_krylov_force);
   step.time = static_cast<double>(step_index() + 1) * time_step_;
   return step;
 }

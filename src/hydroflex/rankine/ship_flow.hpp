@@ -51,13 +51,16 @@ class ShipFlow {
   [[nodiscard]] VectorX froude_krylov_force() const;
   /// Generalised force of every load mode at t_n (as force(): without the local part).
   [[nodiscard]] VectorX load_force() const;
+  /// Its linear Froude–Krylov part (as froude_krylov_force()).
+  [[nodiscard]] VectorX load_froude_krylov_force() const;
 
   struct Step {
     std::vector<ParityGroupFlow::Step> groups;
-    VectorX force;                ///< at t_{n+1}, per mode
-    VectorX froude_krylov_force;  ///< at t_{n+1}, per mode
-    VectorX load_force;           ///< at t_{n+1}, per load mode
-    double time = 0.0;            ///< t_{n+1}, s
+    VectorX force;                     ///< at t_{n+1}, per mode
+    VectorX froude_krylov_force;       ///< at t_{n+1}, per mode
+    VectorX load_force;                ///< at t_{n+1}, per load mode
+    VectorX load_froude_krylov_force;  ///< its linear Froude–Krylov part, per load mode
+    double time = 0.0;                 ///< t_{n+1}, s
   };
   /// q̇ and q of every mode at t_{n+½} (empty velocity: fixed body; empty displacement: 0). Pure.
   [[nodiscard]] Step compute(const VectorX& velocity, const VectorX& displacement = VectorX()) const;
@@ -78,6 +81,7 @@ class ShipFlow {
  private:
   void gather(const std::vector<VectorX>& per_group, VectorX& moving, VectorX& loads) const;
   [[nodiscard]] std::vector<VectorX> group_forces() const;
+  [[nodiscard]] std::vector<VectorX> group_froude_krylov_forces() const;
 
   std::vector<BodyMode> modes_;
   std::vector<BodyMode> load_modes_;
