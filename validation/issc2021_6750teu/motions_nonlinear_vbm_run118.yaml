@@ -1,9 +1,3 @@
-# SKELETON — `sectional_loads` with `nonlinear:` is refused (exit 2): the sectional loads of the
-# motions kind are linear for now (docs/user/motions.md "Sectional loads"); the linear VBM of this
-# model is validation/issc2021_6750teu/motions_linear_vbm.yaml. What is missing: the nonlinear
-# pressure integral on the part forward of each cut (NonlinearFroudeKrylov's per-panel loads) in place
-# of the linear Froude-Krylov and restoring rows of the cut modes.
-#
 # ISSC 2021 6750 TEU model (1:65), zero speed, regular head wave lambda = Lpp = 4.41 m, benchmark
 # run 118 (H = 0.22928 m measured, steepness 5.2 %): heave, pitch and the vertical bending moment at
 # the S4/S5 joint (x = 1.90455 m from AP) with weakly nonlinear Froude–Krylov and restoring.
