@@ -1,5 +1,3 @@
-# SKELETON — `sectional_loads` is issue 10 item 5 (not a key of the motions kind before it lands).
-#
 # ISSC 2021 6750 TEU model (1:65), zero speed, regular head wave lambda = Lpp = 4.41 m, benchmark
 # run 118 (H = 0.22928 m measured, steepness 5.2 %): heave, pitch and the vertical bending moment at
 # the S4/S5 joint (x = 1.90455 m from AP) with weakly nonlinear Froude–Krylov and restoring.
@@ -19,9 +17,10 @@ condition: {mass: 312.61, lcg: 2.13, vcg: 0.0717}
 water: {density: 1000.0}
 dofs: [surge, heave, pitch]
 mass_distribution: ../../../shared/validation/issc2021_6750teu_segment_masses.csv
+mass_distribution_offset: {x: 0.0, z: -0.1846}         # the segment file's z is above the keel
 springs: {surge: 112.0}
 nonlinear: {froude_krylov: true, restoring: true}
-sectional_loads: {cuts_x: [1.90455]}                  # m from AP, file frame (issue 10 item 5)
+sectional_loads: {cuts_x: [1.90455], z_reference: 0.0654}   # m from AP, file frame (issue 10 item 5)
 panels: {stations: 60, girth: 14}
 free_surface: {upstream_lengths: 3.0, downstream_lengths: 3.0, side_lengths: 3.0, damping_lengths: 1.5,
                panels_per_length: 32, num_side: 32}

@@ -26,7 +26,9 @@
 #include "hydroflex/cases/rankine_case_input.hpp"
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
+#include "hydroflex/coupling/ship_section_loads.hpp"
 #include "hydroflex/geometry/mass_distribution.hpp"
+#include "hydroflex/hydroelastic/cut_loads.hpp"
 #include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/rankine/nonlinear_froude_krylov.hpp"
 #include "hydroflex/waves/airy_wave.hpp"
@@ -292,13 +294,24 @@ struct HullMassInput {
   std::optional<Vec3> radii_of_gyration;  ///< m; default (0.35 B, 0.25 L, 0.25 L)
 };
 
+/// The `sectional_loads:` block (hull file frame).
+struct SectionalLoadsInput {
+  std::vector<double> cuts_x;         ///< m
+  std::optional<double> z_reference;  ///< m; default: the calm waterline
+  int line = 0;
+};
+
 struct HullMotionsInput {
   std::optional<std::string> reference;  ///< `reference:` table for hydroflex plot
   HullRankineInput rankine;
   std::vector<rankine::RigidDof> dofs;
   HullMassInput mass;
   std::optional<std::filesystem::path> mass_distribution;  ///< CSV, positions in the hull file frame
+  /// `mass_distribution_offset: {x, z}`: the CSV's origin in the hull file frame (e.g. z = −T when
+  /// its heights are above the keel and the hull file's z = 0 is the waterline).
+  Vec3 mass_offset = Vec3::Zero();
   NonlinearInput nonlinear;
+  std::optional<SectionalLoadsInput> sectional_loads;
   std::vector<std::pair<rankine::RigidDof, double>> springs;
   std::optional<rankine::DecaySpec> decay;
   HullWavesInput waves;
@@ -329,7 +342,7 @@ HullBodyModel hull_body_model(const PlacedHullFlow& flow, const HullMotionsInput
     // Positions in the hull file frame, moved with the hull (translation only: no trim, no flip).
     const geometry::MassDistribution file = geometry::read_mass_distribution(*in.mass_distribution);
     const Vec3 origin_file = f.to_file_frame(Vec3(flow.reference_x, 0.0, 0.0));
-    model.distribution = file.translated(-origin_file);
+    model.distribution = file.translated(in.mass_offset - origin_file);
     model.mass = model.distribution->total_mass();
     const Vec3 g = model.distribution->centre_of_gravity();
     g_earth = Vec3(g.x() + flow.reference_x, g.y(), g.z());
@@ -403,6 +416,109 @@ HullBodyModel hull_body_model(const PlacedHullFlow& flow, const HullMotionsInput
   return model;
 }
 
+/// Cut positions in the flow's frame (origin at the reference point).
+struct CutsInFlowFrame {
+  std::vector<double> x;
+  double z_reference = 0.0;
+};
+
+CutsInFlowFrame cuts_in_flow_frame(const PlacedHullFlow& flow, const SectionalLoadsInput& in) {
+  const Vec3 origin_file = flow.floating.to_file_frame(Vec3(flow.reference_x, 0.0, 0.0));
+  CutsInFlowFrame cuts;
+  for (const double x : in.cuts_x) cuts.x.push_back(x - origin_file.x());
+  cuts.z_reference = in.z_reference ? *in.z_reference - origin_file.z() : 0.0;
+  return cuts;
+}
+
+/// Throws core::InputError on sectional_loads.cuts_x for a cut outside the hull's length (the whole
+/// hull file, as placed, in the hull file frame).
+void check_cuts_on_hull(const FloatingHull& hull, const SectionalLoadsInput& in,
+                        const std::string& case_file) {
+  const auto box = hull.placed.bounding_box();
+  const double a = hull.to_file_frame(box.min).x(), b = hull.to_file_frame(box.max).x();
+  const double x_min = std::min(a, b), x_max = std::max(a, b);
+  // Round-off of the frame shifts: a cut given at the hull's end is on it.
+  const double slack = 1e-9 * (x_max - x_min);
+  std::vector<core::InputProblem> problems;
+  for (const double x : in.cuts_x) {
+    if (x < x_min - slack || x > x_max + slack) {
+      problems.push_back(
+          {case_file, in.line, 0, "sectional_loads.cuts_x",
+           fmt::format("expected cuts on the hull, x = {:.6g} to {:.6g} m (hull file frame), found {:.6g} m",
+                       x_min, x_max, x)});
+    }
+  }
+  if (!problems.empty()) throw core::InputError(std::move(problems));
+}
+
+/// The hinge modes of the sectional-load cuts and their rows (hydroelastic/cut_loads.hpp) in the
+/// frame of the flow (origin at the reference point); check_cuts_on_hull first.
+hydroelastic::RigidCutLoadModes section_cut_modes_of(const PlacedHullFlow& flow, const HullBodyModel& model,
+                                                     const SectionalLoadsInput& in,
+                                                     const std::string& case_file) {
+  check_cuts_on_hull(flow.floating, in, case_file);
+  const auto cuts = cuts_in_flow_frame(flow, in);
+  return hydroelastic::rigid_section_cut_modes(flow.setup.body, cuts.x, cuts.z_reference, *model.distribution,
+                                               flow.setup.options.density, flow.setup.options.gravity);
+}
+
+/// The weakly nonlinear loads on the hinge modes of the cuts (docs/theory/rankine.md §14): per cut
+/// the vertical force and the moment about (x_c, 0, z_ref) of the pressure on the wetted panels
+/// forward of the cut (by their position at rest: a panel straddling a cut goes whole to one side)
+/// and of the weight of the elements forward of it at their displaced centres of gravity, the
+/// still-water value (at rest, no wave) subtracted: the wave-induced part, as in the linear run.
+class NonlinearCutLoads {
+ public:
+  NonlinearCutLoads(const rankine::NonlinearFroudeKrylov& nonlinear, const geometry::MassDistribution& masses,
+                    CutsInFlowFrame cuts, double gravity)
+      : cuts_(std::move(cuts)), gravity_(gravity) {
+    const auto& hull = nonlinear.hull();
+    for (std::size_t p = 0; p < hull.num_panels(); ++p) panel_x_.push_back(hull.panel(p).centroid.x());
+    for (const auto& e : masses.elements()) elements_.push_back({e.mass, e.centre_of_gravity});
+    still_water_ = core::VectorX::Zero(2 * static_cast<Eigen::Index>(cuts_.x.size()));
+    const std::array<double, 6> rest{};
+    still_water_ = raw(nonlinear.compute(rest, 0.0, nullptr), rest);
+  }
+  [[nodiscard]] std::size_t size() const { return 2 * cuts_.x.size(); }
+  [[nodiscard]] const core::VectorX& still_water() const { return still_water_; }
+  /// Shear and bending per cut (wave-induced) of `loads` at the motions `motions`.
+  [[nodiscard]] core::VectorX wave_induced(const rankine::NonlinearFroudeKrylovLoads& loads,
+                                           const std::array<double, 6>& motions) const {
+    return raw(loads, motions) - still_water_;
+  }
+
+ private:
+  [[nodiscard]] core::VectorX raw(const rankine::NonlinearFroudeKrylovLoads& loads,
+                                  const std::array<double, 6>& motions) const {
+    core::VectorX g = core::VectorX::Zero(static_cast<Eigen::Index>(size()));
+    const auto pose = geometry::RigidTransform::from_motions(motions);
+    for (std::size_t c = 0; c < cuts_.x.size(); ++c) {
+      const Vec3 cut(cuts_.x[c], 0.0, cuts_.z_reference);
+      const auto add = [&](const Vec3& point, const Vec3& force, double moment_y) {
+        g[static_cast<Eigen::Index>(2 * c)] += force.z();
+        g[static_cast<Eigen::Index>(2 * c + 1)] += (point - cut).cross(force).y() + moment_y;
+      };
+      for (const auto& p : loads.panels) {
+        if (panel_x_[p.source_panel] > cuts_.x[c]) add(p.centroid, p.force, p.moment.y());
+      }
+      for (const auto& e : elements_) {
+        if (e.position.x() > cuts_.x[c]) add(pose.apply(e.position), Vec3(0.0, 0.0, -e.mass * gravity_), 0.0);
+      }
+    }
+    return g;
+  }
+
+  struct Element {
+    double mass = 0.0;
+    Vec3 position = Vec3::Zero();  ///< at rest
+  };
+  CutsInFlowFrame cuts_;
+  double gravity_;
+  std::vector<double> panel_x_;  ///< at rest, per hull panel
+  std::vector<Element> elements_;
+  core::VectorX still_water_;
+};
+
 class HullMotionsRun final : public PreparedRun {
  public:
   explicit HullMotionsRun(HullMotionsInput input) : input_(std::move(input)) {}
@@ -427,6 +543,14 @@ class HullMotionsRun final : public PreparedRun {
     }
     options.dofs = input_.dofs;
     options.body = model.body;
+    if (input_.sectional_loads) {
+      const auto cuts = section_cut_modes_of(flow, model, *input_.sectional_loads, input_.case_file);
+      options.load_modes = cuts.modes;
+      options.load_rows = cuts.rows;
+      // The restoring of the same panel integral as the cut rows (cut_loads.hpp), not the
+      // hydrostatics of the hull file's mesh: the loads then close at the ends of the ship.
+      options.body.restoring = cuts.rigid_restoring;
+    }
     io::ResultsWriter writer(
         context.output_directory,
         {"motions", input_.case_file, input_.case_text,
@@ -442,6 +566,10 @@ class HullMotionsRun final : public PreparedRun {
           hull_axes(flow.setup.waterline_length, gravity, flow.setup.speed, options.heading);
     record_options.nondimensional_rao = !input_.decay;  // heave/A, pitch/(kA): the usual RAOs
     record_options.gravity = gravity;
+    if (input_.sectional_loads) {
+      record_options.cuts_x = input_.sectional_loads->cuts_x;
+      if (!input_.decay) record_options.wave_run = static_cast<const rankine::WaveRunOptions&>(options);
+    }
     MotionRecords records(writer, options.dofs, std::move(record_options));
     // Before the nonlinear loads' incident waves are built from the frequencies still to run.
     const std::size_t resumed = records.resume(context.resume && can_resume(), options.frequencies);
@@ -451,6 +579,7 @@ class HullMotionsRun final : public PreparedRun {
     // Weakly nonlinear Froude–Krylov and restoring on the full hull up to the deck, plus the weight
     // at the displaced centre of gravity; the incident wave ramped as the flow's.
     std::unique_ptr<rankine::NonlinearFroudeKrylov> nonlinear;
+    std::unique_ptr<NonlinearCutLoads> cut_loads;  // the nonlinear loads on the cuts' hinge modes
     std::vector<waves::AiryWave> incident;
     if (input_.nonlinear.active()) {
       rankine::NonlinearFroudeKrylovOptions nl;
@@ -468,7 +597,11 @@ class HullMotionsRun final : public PreparedRun {
       const double weight = model.mass * gravity;
       const Vec3 cog = model.cog;
       const double ramp_periods = options.ramp_periods;
-      options.nonlinear_load = [&nonlinear, &incident, weight, cog, ramp_periods](
+      if (input_.sectional_loads) {
+        cut_loads = std::make_unique<NonlinearCutLoads>(
+            *nonlinear, *model.distribution, cuts_in_flow_frame(flow, *input_.sectional_loads), gravity);
+      }
+      options.nonlinear_load = [&nonlinear, &incident, &cut_loads, weight, cog, ramp_periods](
                                    Eigen::Index frequency, double time, const core::VectorX& q) {
         const std::array<double, 6> motions{q[0], q[1], q[2], q[3], q[4], q[5]};
         std::optional<waves::RampedWave> wave;
@@ -477,12 +610,14 @@ class HullMotionsRun final : public PreparedRun {
           wave.emplace(base, ramp_periods * 2.0 * core::kPi / std::abs(base.encounter_frequency()));
         }
         const auto loads = nonlinear->compute(motions, time, wave ? &*wave : nullptr);
-        core::VectorX f(6);
+        core::VectorX f(6 + static_cast<Eigen::Index>(cut_loads ? cut_loads->size() : 0));
         for (std::size_t k = 0; k < 6; ++k) f[static_cast<Eigen::Index>(k)] = loads.generalised_force[k];
         const Vec3 g = geometry::RigidTransform::from_motions(motions).apply(cog);
         const Vec3 force(0.0, 0.0, -weight);
         f.segment<3>(0) += force;
         f.segment<3>(3) += g.cross(force);
+        if (cut_loads)
+          f.tail(static_cast<Eigen::Index>(cut_loads->size())) = cut_loads->wave_induced(loads, motions);
         return f;
       };
     }
@@ -500,6 +635,25 @@ class HullMotionsRun final : public PreparedRun {
     }
     if (progress) progress->finish();
     records.write_final(result);
+    if (cut_loads) {
+      // The still-water loads that the nonlinear run subtracts (its series are wave-induced).
+      const core::VectorX& still = cut_loads->still_water();
+      std::vector<double> shear, bending;
+      for (Eigen::Index c = 0; 2 * c < still.size(); ++c) {
+        shear.push_back(still[2 * c]);
+        bending.push_back(still[2 * c + 1]);
+      }
+      writer.add_variable({"still_water_vertical_shear_force",
+                           {"cut"},
+                           "N",
+                           "calm-water shear force of the hull at rest (nonlinear pressure and weight)"},
+                          shear);
+      writer.add_variable({"still_water_vertical_bending_moment",
+                           {"cut"},
+                           "N m",
+                           "calm-water bending moment of the hull at rest (hogging +)"},
+                          bending);
+    }
     write_hull_scalars(writer, flow, {});
     writer.add_variable({"mass", {}, "kg", "mass of the hull"}, {model.mass});
     writer.add_variable(
@@ -521,6 +675,21 @@ class HullMotionsRun final : public PreparedRun {
                                         result.stable_time_step));
     if (resumed > 0)
       summary.notes.push_back(fmt::format("resumed: {} frequencies were in results.nc", resumed));
+    if (input_.sectional_loads && !input_.decay) {
+      // The stored run (last frequency): first harmonic and peaks of the VBM at the first cut.
+      const double omega = result.frequencies[result.frequencies.size() - 1];
+      const auto window = rankine::wave_run_steps(options, omega);
+      const core::VectorX vbm = result.load.back().row(1).transpose();
+      const auto stats =
+          coupling::analyse_section_load(vbm, options.time_step, std::abs(options.encounter_frequency(omega)),
+                                         window.fit_first, window.steps);
+      summary.notes.push_back(fmt::format(
+          "VBM at x = {:.6g} m (hull file frame), omega = {:.4g} rad/s: first harmonic {:.4g} N m per m of "
+          "wave "
+          "amplitude, hogging peak {:.4g} N m, sagging peak {:.4g} N m (wave-induced, hogging +)",
+          input_.sectional_loads->cuts_x.front(), omega, std::abs(stats.first_harmonic) / options.amplitude,
+          stats.hogging_peak, stats.sagging_peak));
+    }
     if (input_.decay) {
       for (std::size_t d = 0; d < result.dofs.size(); ++d) {
         if (result.dofs[d] != input_.decay->dof) continue;
@@ -543,8 +712,9 @@ class HullMotionsRun final : public PreparedRun {
   [[nodiscard]] bool can_resume() const override { return !input_.decay; }
 
   void check_inputs() const override {
-    (void)float_hull(input_.rankine.hull, input_.rankine.condition, input_.rankine.water);
+    const FloatingHull hull = float_hull(input_.rankine.hull, input_.rankine.condition, input_.rankine.water);
     if (input_.mass_distribution) (void)geometry::read_mass_distribution(*input_.mass_distribution);
+    if (input_.sectional_loads) check_cuts_on_hull(hull, *input_.sectional_loads, input_.case_file);
   }
 
   std::vector<std::string> check_report() const override {
@@ -638,7 +808,29 @@ std::unique_ptr<PreparedRun> prepare_hull_motions(io::CaseDocument& doc, io::Cas
     root.problem("mass",
                  "give either `mass:` or `mass_distribution:` (a CSV of segments or stations), not both");
   }
+  if (auto offset = root.optional_section("mass_distribution_offset")) {
+    in.mass_offset.x() = offset->number("x", 0.0, io::NumberRange::any(), "m");
+    in.mass_offset.z() = offset->number("z", 0.0, io::NumberRange::any(), "m");
+    offset->finish();
+    if (!in.mass_distribution) {
+      root.problem("mass_distribution_offset",
+                   "expected `mass_distribution:` with `mass_distribution_offset`");
+    }
+  }
   in.nonlinear = read_nonlinear_input(root);
+  if (auto loads = root.optional_section("sectional_loads")) {
+    SectionalLoadsInput sl;
+    sl.line = loads->line();
+    sl.cuts_x = loads->number_list("cuts_x", io::NumberRange::any(), 1);
+    sl.z_reference = loads->optional_number("z_reference", io::NumberRange::any(), "m (hull file frame)");
+    loads->finish();
+    if (!in.mass_distribution) {
+      root.problem("sectional_loads",
+                   "expected `mass_distribution:` (a CSV of segments or stations) with `sectional_loads`: "
+                   "the loads sum the inertia and weight of the mass forward of each cut");
+    }
+    in.sectional_loads = std::move(sl);
+  }
   auto mass = root.section("mass");
   in.mass_line = mass.line();
   in.mass.mass = mass.optional_number("mass", io::NumberRange::positive(), "kg");

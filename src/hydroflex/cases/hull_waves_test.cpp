@@ -6,10 +6,12 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -133,13 +135,18 @@ waves: {amplitude: 0.0005, heading_deg: 180, wavelength_ratios: [1.25], ramp_per
 )" + extra;
 }
 
-std::vector<double> run_raos(const std::string& text, const std::string& directory) {
+/// Runs a hull motions case into the test's build folder; returns its results.nc.
+std::filesystem::path run_hull_motions(const std::string& text, const std::string& directory) {
   auto doc = io::CaseDocument::parse(text, "hull_motions.yaml", HYDROFLEX_TEST_BINARY_DIR);
   auto run = prepare_case(doc);
   const auto out = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / directory;
   std::filesystem::remove_all(out);
   (void)run->run(RunContext{out, 0, core::Verbosity::quiet, "hull_motions.yaml"});
-  io::ResultsFile file(out / "results.nc");
+  return out / "results.nc";
+}
+
+std::vector<double> run_raos(const std::string& text, const std::string& directory) {
+  io::ResultsFile file(run_hull_motions(text, directory));
   return file.values("rao_nondimensional");
 }
 
@@ -185,6 +192,130 @@ TEST(HullWaves, BadHullMotionInputNamesTheKey) {
   std::string both_parities = wigley_motions_case("nonlinear: {froude_krylov: true, restoring: true}\n");
   both_parities.replace(both_parities.find("dofs: [heave, pitch]"), 20, "dofs: [heave, roll]");
   EXPECT_NE(problems_of(both_parities).find("dofs"), std::string::npos);
+}
+
+/// A mass distribution of the Wigley case's hull (L = 1 m, displacement 4/9 ρLBT): ten segments
+/// with masses in proportion to the section area 1 − (2x/L)², centres of gravity on z = −0.02 m,
+/// the inertia of uniform rods about y and z; written into the test's build folder.
+std::string wigley_mass_distribution() {
+  const auto path = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / "wigley_segments.csv";
+  std::string csv = "segment,mass_kg,x_cog_m,y_cog_m,z_cog_m,Ixx,Iyy,Izz,Ixz,x_connection_m\n";
+  const double total = 1000.0 * 4.0 / 9.0 * 1.0 * 0.1 * 0.0625;
+  const auto area = [](double x) { return x - 4.0 * x * x * x / 3.0; };  // ∫ 1 − 4x² dx
+  for (int s = 0; s < 10; ++s) {
+    const double a = -0.5 + 0.1 * s, b = a + 0.1;
+    const double m = total * (area(b) - area(a)) / (2.0 / 3.0);
+    const double x_g = (0.5 * (b * b - a * a) - (b * b * b * b - a * a * a * a)) / (area(b) - area(a));
+    csv += fmt::format("S{},{:.17g},{:.17g},0.0,-0.02,{:.17g},{:.17g},{:.17g},0.0,{:.17g}\n", s + 1, m, x_g,
+                       m * 1e-4, m * 0.01 / 12.0, m * 0.01 / 12.0, b);
+  }
+  std::ofstream(path) << csv;
+  return path.string();
+}
+
+// Sectional loads by force summation (issue 10 item 5): a cut at the aft end of the hull holds the
+// whole ship forward of it, so its shear force is the residual of the heave equation and its
+// bending moment (about the cut point on the waterline) that of the pitch equation plus x_c times
+// the heave one: zero to the round-off of the flow's two ways to the same force (the direct
+// generalised force of the dofs and the adjoint one of the load modes). Bound 1e-8 of the
+// restoring force ρgA_wp max|ξ3| (and of C55 max|ξ5| for the moment). The midship cut of the
+// fore–aft symmetric hull: a bending moment far above that round-off.
+TEST(HullWaves, SectionalLoadsAtTheAftEndAreTheResidualsOfTheMotionEquations) {
+  const std::string text = wigley_motions_case("mass_distribution: " + wigley_mass_distribution() +
+                                               "\nsectional_loads: {cuts_x: [-0.5, 0.0]}\n");
+  io::ResultsFile file(run_hull_motions(text, "hull_motions_sectional_loads"));
+  const auto shear = file.values("vertical_shear_force");
+  const auto bending = file.values("vertical_bending_moment");
+  const auto heave = file.values("motion_heave");
+  const auto pitch = file.values("motion_pitch");
+  ASSERT_EQ(file.shape("vertical_bending_moment"), (std::vector<std::size_t>{heave.size(), 2}));
+  double heave_max = 0.0, pitch_max = 0.0, aft_shear = 0.0, aft_bending = 0.0, mid_bending = 0.0;
+  for (std::size_t n = 0; n < heave.size(); ++n) {
+    heave_max = std::max(heave_max, std::abs(heave[n]));
+    pitch_max = std::max(pitch_max, std::abs(pitch[n]));
+    aft_shear = std::max(aft_shear, std::abs(shear[2 * n]));
+    aft_bending = std::max(aft_bending, std::abs(bending[2 * n]));
+    mid_bending = std::max(mid_bending, std::abs(bending[2 * n + 1]));
+  }
+  const double rho_g = 1000.0 * kGravity;
+  const double force_scale = rho_g * (2.0 / 3.0 * 0.1) * heave_max;                  // ρgA_wp max|ξ3|
+  const double moment_scale = rho_g * (0.1 / 30.0) * pitch_max + 0.5 * force_scale;  // C55 ≈ ρgI_wp
+  std::printf(
+      "Wigley cut at the aft end: max|Q| %.3e N (scale %.3e), max|M| %.3e N m (scale %.3e); "
+      "midship max|M| %.3e N m\n",
+      aft_shear, force_scale, aft_bending, moment_scale, mid_bending);
+  EXPECT_LT(aft_shear, 1e-8 * force_scale);
+  EXPECT_LT(aft_bending, 1e-8 * moment_scale);
+  EXPECT_GT(mid_bending, 1e-3 * moment_scale);
+  const auto rao = file.values("vertical_bending_moment_rao_magnitude");
+  ASSERT_EQ(rao.size(), 2U);
+  EXPECT_GT(rao[1], 0.0);
+  const auto hog = file.values("hogging_peak"), sag = file.values("sagging_peak");
+  EXPECT_GT(hog[1], 0.0);
+  EXPECT_LT(sag[1], 0.0);
+}
+
+// With the weakly nonlinear Froude–Krylov and restoring the hinge modes take the nonlinear pressure
+// on the fore part and the weight of its masses at their displaced positions (rankine.md §14):
+// at the aft end that is the heave and pitch equations again, so Q and M there stay at the constant
+// that the still-water subtraction leaves (the masses' imbalance with the displacement of the
+// meshed hull) to round-off (1e-8 of the restoring-force scale); at 0.05 % of L the VBM first
+// harmonics amidships and at x = 0.2 m reproduce the linear run within 2 % (the bound of the RAO
+// test above: O(A/T) plus the two meshes' quadratures).
+TEST(HullWaves, WeaklyNonlinearSectionalLoadsCloseAtTheEndsAndReproduceTheLinearOnesAtSmallAmplitude) {
+  const std::string keys =
+      "mass_distribution: " + wigley_mass_distribution() + "\nsectional_loads: {cuts_x: [-0.5, 0.0, 0.2]}\n";
+  io::ResultsFile linear(run_hull_motions(wigley_motions_case(keys), "hull_motions_loads_linear"));
+  io::ResultsFile nonlinear(
+      run_hull_motions(wigley_motions_case(keys + "nonlinear: {froude_krylov: true, restoring: true}\n"),
+                       "hull_motions_loads_nl"));
+  const auto shear = nonlinear.values("vertical_shear_force");
+  const auto bending = nonlinear.values("vertical_bending_moment");
+  const auto heave = nonlinear.values("motion_heave");
+  double heave_max = 0.0, shear_change = 0.0, bending_change = 0.0;
+  for (std::size_t n = 0; n < heave.size(); ++n) {
+    heave_max = std::max(heave_max, std::abs(heave[n]));
+    shear_change = std::max(shear_change, std::abs(shear[3 * n] - shear[0]));
+    bending_change = std::max(bending_change, std::abs(bending[3 * n] - bending[0]));
+  }
+  const double force_scale = 1000.0 * kGravity * (2.0 / 3.0 * 0.1) * heave_max;  // ρgA_wp max|ξ3|
+  const auto rao_linear = linear.values("vertical_bending_moment_rao_magnitude");
+  const auto rao_nonlinear = nonlinear.values("vertical_bending_moment_rao_magnitude");
+  ASSERT_EQ(rao_nonlinear.size(), 3U);
+  std::printf(
+      "Wigley nonlinear sectional loads: aft-end Q, M constant to %.3e N, %.3e N m (scale %.3e N); VBM/A "
+      "amidships %.5f vs linear %.5f (%+.2f %%), at x = 0.2 m %.5f vs %.5f (%+.2f %%)\n",
+      shear_change, bending_change, force_scale, rao_nonlinear[1], rao_linear[1],
+      100 * (rao_nonlinear[1] / rao_linear[1] - 1), rao_nonlinear[2], rao_linear[2],
+      100 * (rao_nonlinear[2] / rao_linear[2] - 1));
+  EXPECT_LT(shear_change, 1e-8 * force_scale);
+  EXPECT_LT(bending_change, 1e-8 * force_scale);
+  EXPECT_NEAR(rao_nonlinear[1] / rao_linear[1], 1.0, 0.02);
+  EXPECT_NEAR(rao_nonlinear[2] / rao_linear[2], 1.0, 0.02);
+  EXPECT_EQ(nonlinear.values("still_water_vertical_bending_moment").size(), 3U);
+}
+
+TEST(HullWaves, BadSectionalLoadInputNamesTheKey) {
+  const std::string loads = "sectional_loads: {cuts_x: [0.0]}\n";
+  EXPECT_NE(problems_of(wigley_motions_case(loads)).find("mass_distribution"), std::string::npos);
+  const std::string masses = "mass_distribution: " + wigley_mass_distribution() + "\n";
+  EXPECT_NE(problems_of(wigley_motions_case(masses + "sectional_loads: {cuts_x: [0.7]}\n"))
+                .find("sectional_loads.cuts_x"),
+            std::string::npos);
+  // `hydroflex check` finds the cut outside the hull too (check_inputs, before any flow is built).
+  auto doc = io::CaseDocument::parse(wigley_motions_case(masses + "sectional_loads: {cuts_x: [-0.52]}\n"),
+                                     "hull_motions.yaml", HYDROFLEX_TEST_BINARY_DIR);
+  auto run = prepare_case(doc);
+  ASSERT_TRUE(run);
+  try {
+    run->check_inputs();
+    ADD_FAILURE() << "no error for a cut aft of the hull";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sectional_loads.cuts_x"), std::string::npos);
+  }
+  EXPECT_NE(
+      problems_of(wigley_motions_case("mass_distribution_offset: {z: -0.1}\n")).find("mass_distribution"),
+      std::string::npos);
 }
 
 // Forward speed, bad input: `speed` and `froude_number` together, radiation at speed (not built),

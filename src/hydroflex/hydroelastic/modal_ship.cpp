@@ -128,6 +128,7 @@ ModalShip::ModalShip(const std::vector<rankine::Panel>& body_half,
       }
     }
   }
+  cut_rows_ = {cut_restoring_, cut_inertia_};
   flow_ = std::make_unique<rankine::ShipFlow>(body_half, free_surface_half, std::move(modes), flow, true,
                                               cut_modes_);
   const MatrixX lhs = mass_ + flow_->added_mass_infinite();
@@ -190,8 +191,9 @@ void ModalShip::use_nonlinear_loads(const geometry::HullMesh& hull, const waves:
   o.stretching = stretching;
   nonlinear_ = std::make_unique<ModalNonlinearLoads>(hull, modes(), num_rigid(), cut_modes_,
                                                      beam_mass_points(*beam_), wave, o);
-  // C q is now inside the nonlinear loads.
+  // C q is now inside the nonlinear loads (on the modes and on the cut modes).
   total_stiffness_ = stiffness_ + flow_->local_restoring() + springs_;
+  cut_rows_.restoring.setZero();
 }
 
 void ModalShip::fluid_forces(double time, const VectorX& q, const VectorX& flow_force,
@@ -304,10 +306,8 @@ double ModalShip::mode_slope(std::size_t mode, double x) const {
 }
 
 std::vector<CutLoads> ModalShip::section_loads(const State& s, const VectorX& external) const {
-  VectorX g = s.load_force - flow_->load_added_mass_infinite() * s.acceleration -
-              flow_->load_local_damping() * s.velocity - flow_->load_local_restoring() * s.displacement -
-              cut_inertia_ * s.acceleration;
-  if (!nonlinear_) g -= cut_restoring_ * s.displacement;  // else inside load_force
+  VectorX g =
+      rankine::load_mode_forces(*flow_, cut_rows_, s.load_force, s.displacement, s.velocity, s.acceleration);
   if (external.size() > 0) g += external;
   std::vector<CutLoads> loads(options_.cuts_x.size());
   for (std::size_t c = 0; c < loads.size(); ++c) {

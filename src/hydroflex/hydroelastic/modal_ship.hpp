@@ -30,6 +30,7 @@
 #include "hydroflex/hydroelastic/generalized_restoring.hpp"
 #include "hydroflex/hydroelastic/girder_modes.hpp"
 #include "hydroflex/hydroelastic/modal_nonlinear_loads.hpp"
+#include "hydroflex/rankine/load_modes.hpp"
 #include "hydroflex/rankine/ship_flow.hpp"
 
 namespace hydroflex::hydroelastic {
@@ -168,6 +169,9 @@ class ModalShip {
   std::vector<rankine::BodyMode> cut_modes_;
   core::MatrixX cut_restoring_;  ///< cut modes × modes
   core::MatrixX cut_inertia_;    ///< cut modes × modes: ∫_fore h_cut · φ_k dm
+  /// The rows of the force summation (rankine::load_mode_forces): C_cut (zero with the nonlinear
+  /// loads, whose pressure integral holds the restoring) and M_cut.
+  rankine::LoadModeRows cut_rows_;
   std::unique_ptr<rankine::ShipFlow> flow_;
   std::unique_ptr<ModalNonlinearLoads> nonlinear_;
   double density_ = 0.0, gravity_ = 0.0;

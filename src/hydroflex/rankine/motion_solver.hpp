@@ -26,6 +26,7 @@
 #include <optional>
 
 #include "hydroflex/rankine/diffraction_solver.hpp"
+#include "hydroflex/rankine/load_modes.hpp"
 
 namespace hydroflex::rankine {
 
@@ -64,12 +65,21 @@ struct MotionOptions : WaveRunOptions {
   /// index (−1 for a decay), t and the six motions (dofs that are not free are 0) and returns the
   /// six generalised forces (N, N m, about the origin) that **replace** the flow's linear
   /// Froude–Krylov force and the linear restoring −C q (the springs stay). The free dofs must then
-  /// form one parity group (the nonlinear load couples them all).
+  /// form one parity group (the nonlinear load couples them all). With `load_modes` it returns one
+  /// more value per load mode: their generalised force of the same loads, which replaces their
+  /// linear Froude–Krylov force and restoring rows likewise.
   std::function<VectorX(Eigen::Index frequency, double time, const VectorX& motions)> nonlinear_load;
   /// Incremental results (optional, wave runs only): called once per frequency, in order, as soon
   /// as frequency index `frequency` is done for every dof (during the last active parity group's
   /// runs), with the result so far (rao[frequency] is final).
   std::function<void(Eigen::Index frequency, const MotionResult& so_far)> on_frequency_done;
+  /// Load-only modes (ShipFlow's `load_modes`), e.g. the hinge modes of sectional-load cuts
+  /// (hydroelastic::section_cut_modes): their generalised loads by force summation
+  /// (load_modes.hpp) are returned in MotionResult::load. They are computed with the parity group of
+  /// the free dofs that has their parity (there must be one).
+  std::vector<BodyMode> load_modes;
+  /// Their structural rows, load modes × 6 (dof order surge…yaw, about the origin).
+  LoadModeRows load_rows;
 };
 
 struct MotionResult {
@@ -81,7 +91,11 @@ struct MotionResult {
   VectorX times;                  ///< of the stored run (the decay or the last frequency), s
   std::vector<VectorX> motion;    ///< q_j(t) of the stored run, per dof
   std::vector<VectorX> velocity;  ///< q̇_j(t)
-  MatrixX added_mass_infinite;    ///< a0 (dofs × dofs)
+  /// Per wave run (frequency) or for the decay: the generalised load G of every load mode
+  /// (MotionOptions::load_modes; N or N m) by force summation, load modes × (steps + 1) samples
+  /// from t = 0 every time step. Empty without load modes.
+  std::vector<MatrixX> load;
+  MatrixX added_mass_infinite;  ///< a0 (dofs × dofs)
   double stable_time_step = 0.0;
   long long steps = 0;
   long long unknowns = 0;
