@@ -197,6 +197,9 @@ std::vector<std::string> hull_waves_check_report(const HullRankineInput& input, 
                           input.settings.free_surface.upstream_lengths)
             : "every wave is swept downstream (tau > 1/4)"));
   }
+  lines.push_back(
+      fmt::format("memory: about {:.3g} GB for the flow operators of each parity group",
+                  rankine::flow_operator_bytes(setup.body.size(), setup.free_surface.size()) / 1e9));
   return lines;
 }
 

@@ -23,6 +23,7 @@
 #include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/rankine/diffraction_solver.hpp"
 #include "hydroflex/rankine/motion_solver.hpp"
+#include "hydroflex/rankine/ship_mesh.hpp"
 
 namespace hydroflex::cases {
 namespace {
@@ -316,6 +317,18 @@ TEST(HullWaves, BadSectionalLoadInputNamesTheKey) {
   EXPECT_NE(
       problems_of(wigley_motions_case("mass_distribution_offset: {z: -0.1}\n")).find("mass_distribution"),
       std::string::npos);
+}
+
+// `hydroflex check` of a hull wave run states the memory of the flow's dense operators, the
+// rankine::flow_operator_bytes of the grid it prints.
+TEST(HullWaves, CheckReportsTheMemoryOfTheFlowOperators) {
+  auto doc = io::CaseDocument::parse(wigley_motions_case(""), "hull_motions.yaml", HYDROFLEX_TEST_BINARY_DIR);
+  auto run = prepare_case(doc);
+  ASSERT_TRUE(run);
+  bool memory = false;
+  for (const auto& line : run->check_report()) memory |= line.rfind("memory: about ", 0) == 0;
+  EXPECT_TRUE(memory);
+  EXPECT_DOUBLE_EQ(rankine::flow_operator_bytes(10, 20), 8.0 * (30.0 * 30.0 + 400.0 + 100.0));
 }
 
 // Forward speed, bad input: `speed` and `froude_number` together, radiation at speed (not built),

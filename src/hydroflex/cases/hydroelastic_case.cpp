@@ -764,12 +764,9 @@ class HydroelasticRun final : public PreparedRun {
       }
     }
     if (input_.nonlinear.active()) lines.push_back(nonlinear_line(flow));
-    // The dense operators of one parity group: the memory problem's LU and its Dirichlet-to-Neumann
-    // matrix, the local problem's LU (8 bytes a number); twice with split_whipping.
-    const double nb = static_cast<double>(setup.body.size()),
-                 nf = static_cast<double>(setup.free_surface.size());
-    const double bytes =
-        8.0 * ((nb + nf) * (nb + nf) + nf * nf + nb * nb) * (input_.split_whipping ? 2.0 : 1.0);
+    // The dense operators of one parity group; twice with split_whipping.
+    const double bytes = rankine::flow_operator_bytes(setup.body.size(), setup.free_surface.size()) *
+                         (input_.split_whipping ? 2.0 : 1.0);
     lines.push_back(fmt::format("memory: about {:.3g} GB for the flow operators", bytes / 1e9));
     return lines;
   }

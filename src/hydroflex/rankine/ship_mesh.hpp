@@ -49,6 +49,15 @@ struct ShipMesh {
 [[nodiscard]] std::vector<Panel> rankine_panels(const geometry::HullMesh& mesh,
                                                 std::vector<std::size_t>* kept = nullptr, double snap = 0.0);
 
+/// Memory of one parity group's dense flow operators (bytes): the memory problem's LU over body and
+/// free-surface unknowns, its Dirichlet-to-Neumann matrix on the free surface and the local
+/// problem's LU on the body (8 bytes a number) — the part that grows as N², for `hydroflex check`.
+[[nodiscard]] inline double flow_operator_bytes(std::size_t body_panels, std::size_t free_surface_panels) {
+  const auto nb = static_cast<double>(body_panels);
+  const auto nf = static_cast<double>(free_surface_panels);
+  return 8.0 * ((nb + nf) * (nb + nf) + nf * nf + nb * nb);
+}
+
 /// `placed_hull`: earth frame, calm waterplane z = 0, port–starboard symmetric about y = 0.
 /// Throws core::InputError when the hull does not cross the waterplane or is not symmetric.
 [[nodiscard]] ShipMesh ship_mesh(const geometry::HullMesh& placed_hull, const ShipMeshSettings& settings,
