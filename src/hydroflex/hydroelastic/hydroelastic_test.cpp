@@ -126,14 +126,39 @@ rankine::ShipMesh wigley_mesh() {
 
 double wigley_mass() { return kRho * geometry::WigleyHull::classic(1.0, 0.1, 0.0625, 0.0625).volume(); }
 
+/// The flexible Wigley of these tests: the coarse ship path, a uniform beam of the hull's
+/// displacement with the dry 2-node frequency `dry_hz` and its `num_dry` lowest dry modes, the flow
+/// settings of the mesh in fresh water at Δt 2.5 ms, and by default 2 elastic modes and a cut at
+/// midship. A ship keeps a pointer to `beam`: the FlexibleWigley must outlive it.
+struct FlexibleWigley {
+  rankine::ShipMesh mesh;
+  structure::TimoshenkoBeam beam;
+  structure::DryModes dry;
+  rankine::WaveRunOptions flow;
+  ModalShipOptions options;
+  explicit FlexibleWigley(double dry_hz = 6.0, std::size_t num_dry = 10)
+      : mesh(wigley_mesh()),
+        beam(uniform_beam(-0.5, 1.0, wigley_mass(), 0.0, dry_hz)),
+        dry(structure::compute_dry_modes(beam, num_dry)),
+        flow(rankine::wave_run_options_from(mesh.options)) {
+    flow.density = kRho;
+    flow.time_step = 0.0025;
+    options.elastic_modes = 2;
+    options.cuts_x = {0.0};
+  }
+  [[nodiscard]] std::unique_ptr<ModalShip> ship() const {
+    return std::make_unique<ModalShip>(mesh.body, mesh.free_surface, flow, beam, dry, options);
+  }
+};
+
 // Without elastic modes the modal ship is the rigid-body motion solver: the same equations, the
 // same scheme, so the same heave–pitch decay to round-off.
 TEST(ModalShip, RigidOnlyReproducesTheMotionSolver) {
-  const auto mesh = wigley_mesh();
-  const auto beam = uniform_beam(-0.5, 1.0, wigley_mass(), 0.0, 3.0);
-  const auto dry = structure::compute_dry_modes(beam, 10);
-  auto flow = rankine::wave_run_options_from(mesh.options);
-  flow.density = kRho;
+  const FlexibleWigley wigley(3.0);
+  const auto& mesh = wigley.mesh;
+  const auto& beam = wigley.beam;
+  const auto& dry = wigley.dry;
+  auto flow = wigley.flow;
   ModalShipOptions options;
   options.elastic_modes = 0;
   ModalShip ship(mesh.body, mesh.free_surface, flow, beam, dry, options);
@@ -176,13 +201,12 @@ TEST(ModalShip, RigidOnlyReproducesTheMotionSolver) {
 // eig(K_s + C, M_s + a0), differs from it only by the memory flow at that frequency (kL ≈ 120,
 // where A(ω) → a0 and B → 0). Bound 2 % (issue 12).
 TEST(ModalShip, WetTwoNodeFrequencyInCalmWaterMatchesTheInfiniteFrequencyPrediction) {
-  const auto mesh = wigley_mesh();
   const double dry_hz = 6.0;
-  const auto beam = uniform_beam(-0.5, 1.0, wigley_mass(), 0.0, dry_hz);
-  const auto dry = structure::compute_dry_modes(beam, 10);
-  auto flow = rankine::wave_run_options_from(mesh.options);
-  flow.density = kRho;
-  flow.time_step = 0.0025;
+  const FlexibleWigley wigley(dry_hz);
+  const auto& mesh = wigley.mesh;
+  const auto& beam = wigley.beam;
+  const auto& dry = wigley.dry;
+  auto flow = wigley.flow;
   ModalShipOptions options;
   options.elastic_modes = 2;
   options.damping_ratio = 0.0;
@@ -238,16 +262,16 @@ TEST(ModalShip, WetTwoNodeFrequencyInCalmWaterMatchesTheInfiniteFrequencyPredict
 // it holds to round-off when the force that moves the structure is the one whose work is summed
 // (no lagged or double-counted part); without the correction it holds to O((ωΔt)²/4) of the ring's
 // energy, within the issue's 1 % over 20 periods at this step (about 150 steps per 2-node period).
-// The ship and its local
+// These two check the scheme's consistency, not the physics. The physics: the ship and its local
 // flow, E = ½ q̇ᵀ(M_s + a0) q̇ + ½ qᵀ(K_s + C + c0) q, can only lose energy to the waves (the free
-// surface starts calm and the damping zone absorbs): it never rises above its start by more than the
-// same O((ωΔt)²) scheme error, and ends below it.
+// surface starts calm and the damping zone absorbs), so it never rises above its start by more than
+// the O((ωΔt)²) scheme error, and ends below it.
 TEST(ModalShip, StructuralEnergyChangeIsTheWorkOfTheFluidForces) {
-  const auto mesh = wigley_mesh();
-  const auto beam = uniform_beam(-0.5, 1.0, wigley_mass(), 0.0, 6.0);
-  const auto dry = structure::compute_dry_modes(beam, 10);
-  auto flow = rankine::wave_run_options_from(mesh.options);
-  flow.density = kRho;
+  const FlexibleWigley wigley(6.0);
+  const auto& mesh = wigley.mesh;
+  const auto& beam = wigley.beam;
+  const auto& dry = wigley.dry;
+  auto flow = wigley.flow;
   flow.time_step = 0.00125;
   ModalShipOptions options;
   options.elastic_modes = 2;
@@ -315,12 +339,11 @@ TEST(ModalShip, StructuralEnergyChangeIsTheWorkOfTheFluidForces) {
 // adjoint functionals, restoring and inertia rows as the heave row) while the shear at midship is
 // not. A fore-end cut has nothing forward of it.
 TEST(ModalShip, ShearForceAtTheAftEndIsTheHeaveEquationAndVanishes) {
-  const auto mesh = wigley_mesh();
-  const auto beam = uniform_beam(-0.5, 1.0, wigley_mass(), 0.0, 6.0);
-  const auto dry = structure::compute_dry_modes(beam, 10);
-  auto flow = rankine::wave_run_options_from(mesh.options);
-  flow.density = kRho;
-  flow.time_step = 0.0025;
+  const FlexibleWigley wigley(6.0);
+  const auto& mesh = wigley.mesh;
+  const auto& beam = wigley.beam;
+  const auto& dry = wigley.dry;
+  auto flow = wigley.flow;
   flow.amplitude = 0.002;
   flow.heading = kPi;
   flow.frequencies = {std::sqrt(2.0 * kPi * kGravity / 1.0)};  // λ = L
@@ -350,10 +373,11 @@ TEST(ModalShip, ShearForceAtTheAftEndIsTheHeaveEquationAndVanishes) {
 }
 
 TEST(ModalShip, BadInputIsAnInputError) {
-  const auto mesh = wigley_mesh();
-  const auto beam = uniform_beam(-0.5, 1.0, wigley_mass(), 0.0, 3.0);
-  const auto dry = structure::compute_dry_modes(beam, 4);
-  auto flow = rankine::wave_run_options_from(mesh.options);
+  const FlexibleWigley wigley(3.0, 4);
+  const auto& mesh = wigley.mesh;
+  const auto& beam = wigley.beam;
+  const auto& dry = wigley.dry;
+  auto flow = wigley.flow;
   ModalShipOptions options;
   options.elastic_modes = 9;
   EXPECT_THROW(ModalShip(mesh.body, mesh.free_surface, flow, beam, dry, options), core::InputError);
@@ -439,25 +463,6 @@ TEST(ModalNonlinearLoads, SmallDeflectionsGiveTheLinearGeneralisedRestoring) {
   EXPECT_GT(order, 1.8);
   EXPECT_LT(error[1], 1e-2);
 }
-
-/// The flexible Wigley hull of the ring test (dry 2-node 6 Hz, 2 elastic modes, a cut at midship)
-/// with the flow options of `flow` (the mesh's, density and time step set).
-struct FlexibleWigley {
-  rankine::ShipMesh mesh = wigley_mesh();
-  structure::TimoshenkoBeam beam = uniform_beam(-0.5, 1.0, wigley_mass(), 0.0, 6.0);
-  structure::DryModes dry = structure::compute_dry_modes(beam, 10);
-  rankine::WaveRunOptions flow;
-  ModalShipOptions options;
-  FlexibleWigley() : flow(rankine::wave_run_options_from(mesh.options)) {
-    flow.density = kRho;
-    flow.time_step = 0.0025;
-    options.elastic_modes = 2;
-    options.cuts_x = {0.0};
-  }
-  [[nodiscard]] std::unique_ptr<ModalShip> ship() const {
-    return std::make_unique<ModalShip>(mesh.body, mesh.free_surface, flow, beam, dry, options);
-  }
-};
 
 // At rest in calm water the nonlinear loads minus the still water vanish, so the ship stays at rest
 // and its sectional loads stay zero; the still water itself is the hydrostatics of the mesh minus the
