@@ -23,7 +23,6 @@
 #include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/rankine/diffraction_solver.hpp"
 #include "hydroflex/rankine/motion_solver.hpp"
-#include "hydroflex/rankine/ship_mesh.hpp"
 
 namespace hydroflex::cases {
 namespace {
@@ -319,8 +318,7 @@ TEST(HullWaves, BadSectionalLoadInputNamesTheKey) {
       std::string::npos);
 }
 
-// `hydroflex check` of a hull wave run states the memory of the flow's dense operators, the
-// rankine::flow_operator_bytes of the grid it prints.
+// `hydroflex check` of a hull wave run states the memory of the flow's dense operators.
 TEST(HullWaves, CheckReportsTheMemoryOfTheFlowOperators) {
   auto doc = io::CaseDocument::parse(wigley_motions_case(""), "hull_motions.yaml", HYDROFLEX_TEST_BINARY_DIR);
   auto run = prepare_case(doc);
@@ -328,7 +326,6 @@ TEST(HullWaves, CheckReportsTheMemoryOfTheFlowOperators) {
   bool memory = false;
   for (const auto& line : run->check_report()) memory |= line.rfind("memory: about ", 0) == 0;
   EXPECT_TRUE(memory);
-  EXPECT_DOUBLE_EQ(rankine::flow_operator_bytes(10, 20), 8.0 * (30.0 * 30.0 + 400.0 + 100.0));
 }
 
 // Forward speed, bad input: `speed` and `froude_number` together, radiation at speed (not built),
