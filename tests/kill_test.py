@@ -13,6 +13,9 @@
 5. Radiation runs (built-in hemisphere, Wigley hull) killed once their first impulse response is in
    results.nc: the file opens, says status = "incomplete" and holds that impulse; `run --resume`
    marches only the other impulses and ends with the results (bitwise) of an uninterrupted run.
+6. Free decays (built-in hemisphere; Wigley hull at Fn 0.3) killed part-way through their steps,
+   with a short flush interval: the killed file holds the steps flushed so far, and `run --resume`
+   continues from its last checkpoint to the results (bitwise) of an uninterrupted run.
 
 Environment: HYDROFLEX_CLI (the CLI), HYDROFLEX_KILLS (default 12).
 """
@@ -94,6 +97,7 @@ def main():
     resume_diffraction(work)
     resume_hull_motions(work)
     resume_radiation(work)
+    resume_decays(work)
     shutil.rmtree(work)
     return 0
 
@@ -125,6 +129,21 @@ HULL_RADIATION = "case: radiation\n" + WIGLEY + """dofs: [surge, heave, pitch]
 frequencies: [4.0, 6.0, 8.0]
 """
 
+# Free decays of 4 000 steps: the hemisphere in heave; the Wigley hull at Fn 0.3 in heave and pitch.
+DECAY = """case: motions
+body: {shape: hemisphere, radius: 1.0}
+dofs: [heave]
+panels: {azimuth: 64, polar: 16}
+free_surface: {outer_radius: 20.0}
+decay: {dof: heave, initial: 0.05}
+time: {time_step: 0.005, duration: 20.0}
+"""
+HULL_DECAY = "case: motions\n" + WIGLEY + """dofs: [heave, pitch]
+froude_number: 0.3
+decay: {dof: heave, initial: 0.004}
+time: {time_step: 0.005, duration: 20.0}
+"""
+
 # A hemisphere with two impulse dofs in two parity groups: the second group's assembly and marching
 # come after the first impulse is written.
 RADIATION = """case: radiation
@@ -145,11 +164,12 @@ def records(path, dimension="omega"):
         return 0
 
 
-def run_killed(case, out, dimension):
-    """Starts a run and kills it once results.nc holds a record of `dimension`; returns the records."""
+def run_killed(case, out, dimension, at_least=1, env=None):
+    """Starts a run and kills it once results.nc holds `at_least` records of `dimension`; returns
+    the records."""
     run = subprocess.Popen([CLI, "run", case, "-o", out, "-q", "--threads", "1"],
-                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    while run.poll() is None and records(os.path.join(out, "results.nc"), dimension) < 1:
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    while run.poll() is None and records(os.path.join(out, "results.nc"), dimension) < at_least:
         time.sleep(0.005)
     run.send_signal(signal.SIGKILL)
     run.wait()
@@ -169,22 +189,22 @@ def assert_same_results(resumed_dir, whole_dir, what):
             assert np.array_equal(np.asarray(x), np.asarray(y), equal_nan=True), f"{what}: {name} differs"
 
 
-def resume_and_compare(work, name, text, dimension, total):
-    """Kill after the first record of `dimension` (of `total`), resume, compare with a whole run."""
+def resume_and_compare(work, name, text, dimension, total, at_least=1, env=None):
+    """Kill after `at_least` records of `dimension` (of `total`), resume, compare with a whole run."""
     case = os.path.join(work, name + ".yaml")
     with open(case, "w") as f:
         f.write(text)
     killed = os.path.join(work, name + "_killed")
     whole = os.path.join(work, name + "_whole")
     started = time.time()
-    done = run_killed(case, killed, dimension)
+    done = run_killed(case, killed, dimension, at_least, env)
     # Records many polls apart (5 ms): the kill after the first record lands before the last one
     # (on a coarser mesh the remaining diffraction frequencies could all finish between two polls).
     assert 1 <= done < total, f"{name}: {done} of {total} records at the kill"
     with netCDF4.Dataset(os.path.join(killed, "results.nc")) as ds:
         assert ds.status == "incomplete", f"{name}: killed file says {ds.status}"
     resumed = subprocess.run([CLI, "run", case, "-o", killed, "-q", "--threads", "1", "--resume"],
-                             capture_output=True, text=True)
+                             capture_output=True, text=True, env=env)
     assert resumed.returncode == 0, resumed.stderr
     uninterrupted = subprocess.run([CLI, "run", case, "-o", whole, "-q", "--threads", "1"],
                                    capture_output=True, text=True)
@@ -215,6 +235,16 @@ def resume_hull_motions(work):
 def resume_radiation(work):
     resume_and_compare(work, "radiation", RADIATION, "impulse", 2)
     resume_and_compare(work, "hull_radiation", HULL_RADIATION, "impulse", 3)
+
+
+def resume_decays(work):
+    # A flush (and a checkpoint) every 20 ms: the kill lands after several checkpoints, and the
+    # steps written after the last one are dropped and marched again.
+    env = dict(os.environ, HYDROFLEX_FLUSH_INTERVAL_S="0.02")
+    for name, text in (("decay", DECAY), ("hull_decay", HULL_DECAY)):
+        _, killed = resume_and_compare(work, name, text, "time", 4001, at_least=1000, env=env)
+        with netCDF4.Dataset(os.path.join(killed, "results.nc")) as ds:  # continued, not started over
+            assert 1000 <= ds.getncattr("resumed_at_step") < 4001, f"{name}: {ds.getncattr('resumed_at_step')}"
 
 
 if __name__ == "__main__":

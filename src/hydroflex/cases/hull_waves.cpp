@@ -579,6 +579,12 @@ class HullMotionsRun final : public PreparedRun {
     options.on_frequency_done = [&records](Eigen::Index w, const rankine::MotionResult& so_far) {
       records.record(w, so_far);
     };
+    if (input_.decay) {
+      options.decay_resume = records.resume_decay(context.resume && can_resume());
+      options.on_decay_sample = [&records](const rankine::DecaySample& sample) {
+        records.record_sample(sample);
+      };
+    }
     // Weakly nonlinear Froude–Krylov and restoring on the full hull up to the deck, plus the weight
     // at the displaced centre of gravity; the incident wave ramped as the flow's.
     std::unique_ptr<rankine::NonlinearFroudeKrylov> nonlinear;
@@ -678,6 +684,9 @@ class HullMotionsRun final : public PreparedRun {
                                         result.stable_time_step));
     if (resumed > 0)
       summary.notes.push_back(fmt::format("resumed: {} frequencies were in results.nc", resumed));
+    if (options.decay_resume)
+      summary.notes.push_back(fmt::format("resumed: the decay continued after step {} of results.nc",
+                                          options.decay_resume->motion.cols() - 1));
     if (input_.sectional_loads && !input_.decay) {
       // The stored run (last frequency): first harmonic and peaks of the VBM at the first cut.
       const double omega = result.frequencies[result.frequencies.size() - 1];
@@ -712,7 +721,7 @@ class HullMotionsRun final : public PreparedRun {
     return summary;
   }
 
-  [[nodiscard]] bool can_resume() const override { return !input_.decay; }
+  [[nodiscard]] bool can_resume() const override { return true; }
 
   void check_inputs() const override {
     const FloatingHull hull = float_hull(input_.rankine.hull, input_.rankine.condition, input_.rankine.water);

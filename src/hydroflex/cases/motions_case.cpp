@@ -29,6 +29,7 @@ MotionRecords::MotionRecords(io::ResultsWriter& writer, const std::vector<rankin
     : writer_(writer),
       dofs_(dofs),
       gravity_(options.gravity),
+      waves_(options.waves),
       num_cuts_(options.cuts_x.size()),
       wave_run_(std::move(options.wave_run)) {
   std::vector<std::string> names;
@@ -159,11 +160,61 @@ void MotionRecords::record(Eigen::Index w, const rankine::MotionResult& so_far) 
   frequencies_->end();
 }
 
+std::optional<rankine::DecayResume> MotionRecords::resume_decay(bool resume) {
+  if (!resume || waves_) return std::nullopt;
+  const std::size_t loaded = writer_.resume_from_existing();
+  if (loaded == 0) return std::nullopt;
+  if (writer_.resumed_checkpoint().empty())
+    throw core::InputError(writer_.path().string(), 0, "checkpoint",
+                           "expected a checkpoint with the records: run without --resume to start over");
+  rankine::DecayResume r;
+  r.state = writer_.resumed_checkpoint();
+  r.file = writer_.path().string();
+  const auto nd = static_cast<Eigen::Index>(dofs_.size());
+  const auto samples = static_cast<Eigen::Index>(loaded);
+  r.motion.resize(nd, samples);
+  r.velocity.resize(nd, samples);
+  r.load.resize(static_cast<Eigen::Index>(2 * num_cuts_), num_cuts_ > 0 ? samples : 0);
+  for (std::size_t n = 0; n < loaded; ++n) {
+    const auto col = static_cast<Eigen::Index>(n);
+    for (std::size_t d = 0; d < dofs_.size(); ++d) {
+      r.motion(static_cast<Eigen::Index>(d), col) = writer_.recorded_value(motion_ids_[d], n);
+      r.velocity(static_cast<Eigen::Index>(d), col) = writer_.recorded_value(velocity_ids_[d], n);
+    }
+    for (std::size_t c = 0; c < num_cuts_; ++c) {
+      for (std::size_t part = 0; part < 2; ++part)
+        r.load(static_cast<Eigen::Index>(2 * c + part), col) =
+            writer_.recorded_value(cut_series_ids_[part], n, c);
+    }
+  }
+  return r;
+}
+
+void MotionRecords::record_sample(const rankine::DecaySample& sample) {
+  writer_.begin_step(sample.time);
+  for (std::size_t d = 0; d < dofs_.size(); ++d) {
+    writer_.set(motion_ids_[d], sample.motion[static_cast<Eigen::Index>(d)]);
+    writer_.set(velocity_ids_[d], sample.velocity[static_cast<Eigen::Index>(d)]);
+  }
+  if (num_cuts_ > 0) {
+    for (std::size_t part = 0; part < 2; ++part) {
+      std::vector<double> values(num_cuts_);
+      for (std::size_t c = 0; c < num_cuts_; ++c)
+        values[c] = sample.load[static_cast<Eigen::Index>(2 * c + part)];
+      writer_.set(cut_series_ids_[part], values);
+    }
+  }
+  // The state after this sample, for `run --resume`: built only when the record is to be flushed.
+  if (writer_.steps() == 0 || writer_.flush_due()) writer_.set_checkpoint(sample.state());
+  writer_.end_step();
+}
+
 void MotionRecords::write_final(const rankine::MotionResult& result) {
   writer_.add_variable(
       {"added_mass_inf", {"dof", "dof"}, "kg", "infinite-frequency added mass a0 (SI)"},
       std::vector<double>(result.added_mass_infinite.data(),
                           result.added_mass_infinite.data() + result.added_mass_infinite.size()));
+  if (!waves_) return;  // the decay's series went out sample by sample (record_sample)
   for (Eigen::Index n = 0; n < result.times.size(); ++n) {
     writer_.begin_step(result.times[n]);
     for (std::size_t d = 0; d < dofs_.size(); ++d) {
@@ -208,7 +259,7 @@ class MotionsRun final : public PreparedRun {
  public:
   explicit MotionsRun(MotionsInput input) : input_(std::move(input)) {}
 
-  [[nodiscard]] bool can_resume() const override { return !input_.decay; }
+  [[nodiscard]] bool can_resume() const override { return true; }
 
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();
@@ -261,6 +312,12 @@ class MotionsRun final : public PreparedRun {
     options.on_frequency_done = [&records](Eigen::Index w, const rankine::MotionResult& so_far) {
       records.record(w, so_far);
     };
+    if (input_.decay) {
+      options.decay_resume = records.resume_decay(context.resume && can_resume());
+      options.on_decay_sample = [&records](const rankine::DecaySample& sample) {
+        records.record_sample(sample);
+      };
+    }
     std::unique_ptr<core::ProgressReporter> progress;
     options.on_step = progress_callback(progress, "motions");
     const auto result =
@@ -275,6 +332,9 @@ class MotionsRun final : public PreparedRun {
                     result.setup_seconds, result.marching_seconds));
     summary.notes.push_back(fmt::format("time step {:.4g} s (stability limit {:.4g} s)", options.time_step,
                                         result.stable_time_step));
+    if (options.decay_resume)
+      summary.notes.push_back(fmt::format("resumed: the decay continued after step {} of results.nc",
+                                          options.decay_resume->motion.cols() - 1));
     if (input_.decay) {
       for (std::size_t d = 0; d < result.dofs.size(); ++d) {
         if (result.dofs[d] != input_.decay->dof) continue;

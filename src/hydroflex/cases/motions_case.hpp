@@ -50,9 +50,17 @@ class MotionRecords {
   MotionRecords(io::ResultsWriter& writer, const std::vector<rankine::RigidDof>& dofs, Options options);
   /// FrequencyRecords::resume (wave runs); 0 for a decay.
   std::size_t resume(bool resume, std::vector<double>& frequencies);
+  /// A decay's `run --resume` (after every variable is defined, before the first sample): the
+  /// samples of the earlier results.nc up to its last checkpoint and that checkpoint, for
+  /// MotionOptions::decay_resume; nothing when there is nothing to resume (the run starts over).
+  [[nodiscard]] std::optional<rankine::DecayResume> resume_decay(bool resume);
   /// Frequency w of the result so far (MotionOptions::on_frequency_done).
   void record(Eigen::Index w, const rankine::MotionResult& so_far);
-  /// added_mass_inf and the motion and velocity series.
+  /// One sample of a decay as it is made (MotionOptions::on_decay_sample), with the checkpoint
+  /// when the record is about to be flushed (and at t = 0).
+  void record_sample(const rankine::DecaySample& sample);
+  /// added_mass_inf; for wave runs also the motion and velocity series of the last frequency (a
+  /// decay wrote them sample by sample).
   void write_final(const rankine::MotionResult& result);
 
  private:
@@ -64,6 +72,7 @@ class MotionRecords {
   std::optional<io::ResultsWriter::VariableId> nondimensional_id_;
   double gravity_;
   std::vector<io::ResultsWriter::VariableId> motion_ids_, velocity_ids_;
+  bool waves_ = true;
   std::size_t num_cuts_ = 0;
   std::optional<rankine::WaveRunOptions> wave_run_;
   std::vector<io::ResultsWriter::VariableId> cut_rao_ids_;     ///< shear |X|, arg X, bending |X|, arg X

@@ -14,6 +14,7 @@
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
+#include "hydroflex/core/state_buffer.hpp"
 #include "hydroflex/geometry/mass_distribution.hpp"
 #include "hydroflex/rankine/hemisphere_mesh.hpp"
 #include "hydroflex/rankine/ship_flow.hpp"
@@ -72,16 +73,31 @@ namespace {
 using GroupLoad =
     std::function<VectorX(const VectorX& force, const VectorX& froude_krylov, double time, const VectorX& q)>;
 
+/// A decay's incremental samples and its resume (run_group): `sample` is called at every sample
+/// from the first one not yet recorded with the step, q, q̇, the load modes' G and the state
+/// builder; `resume` (when set) continues from a state that `state` built.
+struct GroupSampling {
+  std::function<void(long long step, const VectorX& q, const VectorX& v, const VectorX& load,
+                     const std::function<std::vector<double>()>& state)>
+      sample;
+  const DecayResume* resume = nullptr;
+};
+
+/// Version of the decay state (DecaySample::state).
+constexpr double kDecayStateVersion = 1.0;
+
 /// Runs one parity group over `steps` steps from q(0) = q0, q̇(0) = 0 with the wave of frequency
 /// index `frequency` (negative: none); fills motion and velocity (group dofs × steps + 1) and calls
-/// `after_step` (when set) with the steps done in this run.
+/// `after_step` (when set) with the steps done in this run. With `sampling` (a decay) the samples go
+/// out as they are made; a resumed run leaves the columns before its state at zero.
 /// `generalised_load` (when set) is filled with the load modes' G (load_modes.hpp) at every sample;
 /// with `nonlinear_part` (the load modes' weakly nonlinear load, set by `load` at each state) it
 /// replaces their linear Froude–Krylov force (and `load_rows` then hold no restoring).
 void run_group(ShipFlow& flow, const MatrixX& lhs, const MatrixX& damping, const GroupLoad& load,
                Eigen::Index frequency, const VectorX& q0, long long steps, double dt, MatrixX& motion,
                MatrixX& velocity, const std::function<void(long long)>& after_step,
-               const LoadModeRows& load_rows, MatrixX* generalised_load, const VectorX* nonlinear_part) {
+               const LoadModeRows& load_rows, MatrixX* generalised_load, const VectorX* nonlinear_part,
+               const GroupSampling* sampling = nullptr) {
   // The velocity-proportional local force −b0 q̇ (forward speed) is taken at t_{n+1} implicitly:
   // (M + a0 + ½Δt b0) q̈^{n+1} = F^{n+1} − b0 v^{n+½}.
   const Eigen::PartialPivLU<MatrixX> start_inertia(lhs);
@@ -90,21 +106,60 @@ void run_group(ShipFlow& flow, const MatrixX& lhs, const MatrixX& damping, const
   VectorX q = q0;
   VectorX v = VectorX::Zero(q0.size());
   VectorX acc = start_inertia.solve(load(flow.force(), flow.froude_krylov_force(), flow.time(), q));
-  motion.resize(q0.size(), steps + 1);
-  velocity.resize(q0.size(), steps + 1);
+  motion.setZero(q0.size(), steps + 1);
+  velocity.setZero(q0.size(), steps + 1);
   VectorX load_force;
   const auto effective = [&](const VectorX& force, const VectorX& froude_krylov) -> VectorX {
     if (!nonlinear_part) return force;
     return force - froude_krylov + *nonlinear_part;
   };
   if (generalised_load) {
-    generalised_load->resize(static_cast<Eigen::Index>(flow.load_modes().size()), steps + 1);
+    generalised_load->setZero(static_cast<Eigen::Index>(flow.load_modes().size()), steps + 1);
     load_force = effective(flow.load_force(), flow.load_froude_krylov_force());
   }
-  for (long long n = 0;; ++n) {
+  long long n = 0;
+  // The state after sample n: the step, the body, the load modes' force and the free surface.
+  const std::function<std::vector<double>()> state = [&]() {
+    core::StateWriter out;
+    out.put(kDecayStateVersion);
+    out.put(static_cast<double>(n));
+    out.put(q);
+    out.put(v);
+    out.put(acc);
+    out.put(load_force);
+    flow.append_state(out);
+    return out.release();
+  };
+  long long first_sample = 0;
+  if (sampling && sampling->resume) {
+    core::StateReader in(sampling->resume->state, sampling->resume->file);
+    if (in.get() != kDecayStateVersion)
+      throw core::InputError(sampling->resume->file, 0, "checkpoint",
+                             "expected a decay checkpoint of this version: run without --resume");
+    const double step = in.get();
+    if (!(step >= 0.0) || step != std::floor(step) || step > static_cast<double>(steps))
+      throw core::InputError(sampling->resume->file, 0, "checkpoint",
+                             fmt::format("expected a step within the run's {} steps", steps));
+    n = static_cast<long long>(step);
+    if (sampling->resume->motion.cols() != n + 1)
+      throw core::InputError(sampling->resume->file, 0, "checkpoint",
+                             fmt::format("expected {} recorded samples before the stored state, found {}",
+                                         n + 1, sampling->resume->motion.cols()));
+    q = in.get_vector(q0.size());
+    v = in.get_vector(q0.size());
+    acc = in.get_vector(q0.size());
+    load_force = in.get_vector(generalised_load ? static_cast<Eigen::Index>(flow.load_modes().size()) : 0);
+    flow.restore_state(in);
+    in.finish();
+    first_sample = n + 1;
+  }
+  const VectorX no_load;
+  for (;; ++n) {
     motion.col(n) = q;
     velocity.col(n) = v;
     if (generalised_load) generalised_load->col(n) = load_mode_forces(flow, load_rows, load_force, q, v, acc);
+    if (sampling && n >= first_sample)
+      sampling->sample(n, q, v, generalised_load ? VectorX(generalised_load->col(n)) : no_load, state);
     if (n == steps) break;
     const VectorX v_half = v + 0.5 * dt * acc;
     const VectorX q_half = q + 0.5 * dt * v_half;
@@ -336,11 +391,49 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
       }
     };
     if (options.decay) {
+      // Incremental samples of every listed dof and load mode (the other groups stay at rest).
+      GroupSampling sampling;
+      VectorX all_q = VectorX::Zero(nd), all_v = VectorX::Zero(nd), all_load = VectorX::Zero(nl);
+      if (options.on_decay_sample) {
+        sampling.sample = [&](long long step, const VectorX& q, const VectorX& v, const VectorX& g,
+                              const std::function<std::vector<double>()>& state) {
+          for (Eigen::Index k = 0; k < ng; ++k) {
+            all_q[group.members[static_cast<std::size_t>(k)]] = q[k];
+            all_v[group.members[static_cast<std::size_t>(k)]] = v[k];
+          }
+          for (Eigen::Index a = 0; a < ngl && a < g.size(); ++a)
+            all_load[load_index[static_cast<std::size_t>(a)]] = g[a];
+          options.on_decay_sample(DecaySample{step, static_cast<double>(step) * options.time_step, all_q,
+                                              all_v, all_load, state});
+        };
+      }
+      const DecayResume* resume = options.decay_resume ? &*options.decay_resume : nullptr;
+      if (resume && (resume->motion.rows() != nd || resume->velocity.rows() != nd ||
+                     resume->velocity.cols() != resume->motion.cols() || resume->motion.cols() < 1 ||
+                     resume->motion.cols() > stored_steps + 1 ||
+                     (nl > 0 && (resume->load.rows() != nl || resume->load.cols() != resume->motion.cols()))))
+        throw core::InputError(resume->file, 0, "checkpoint",
+                               "expected the recorded samples of this decay: run without --resume");
+      sampling.resume = resume;
+      const GroupSampling* hooks = options.on_decay_sample || resume ? &sampling : nullptr;
+      if (resume && !sampling.sample)
+        sampling.sample = [](long long, const VectorX&, const VectorX&, const VectorX&,
+                             const std::function<std::vector<double>()>&) {};
       run_group(flow, lhs, damping, load, -1, q0, stored_steps, options.time_step, motion, velocity,
-                after_step, load_rows, loads, nonlinear_loads);
+                after_step, load_rows, loads, nonlinear_loads, hooks);
       result.steps += stored_steps;
       store();
       if (loads) store_loads(0);
+      if (resume) {
+        // The samples before the stored state, as recorded (the run left them at zero).
+        const Eigen::Index before = resume->motion.cols() - 1;
+        for (std::size_t d = 0; d < static_cast<std::size_t>(nd); ++d) {
+          const auto j = static_cast<Eigen::Index>(d);
+          result.motion[d].head(before) = resume->motion.row(j).head(before).transpose();
+          result.velocity[d].head(before) = resume->velocity.row(j).head(before).transpose();
+        }
+        if (nl > 0) result.load[0].leftCols(before) = resume->load.leftCols(before);
+      }
     } else {
       for (Eigen::Index w = 0; w < nw; ++w) {
         const double omega = result.frequencies[w];

@@ -24,6 +24,8 @@
 
 #include <functional>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "hydroflex/rankine/diffraction_solver.hpp"
 #include "hydroflex/rankine/load_modes.hpp"
@@ -55,6 +57,29 @@ struct DecaySpec {
 
 struct MotionResult;
 
+/// One sample of a free decay (MotionOptions::on_decay_sample): every listed dof (those of the
+/// groups at rest are 0) and the load modes' generalised loads, with the run's state after it.
+struct DecaySample {
+  long long step = 0;  ///< 0 … steps
+  double time = 0.0;   ///< s
+  const VectorX& motion;
+  const VectorX& velocity;
+  const VectorX& load;  ///< per load mode (empty without load modes)
+  /// The decay's state after this sample (the free surface of ShipFlow::append_state and the body),
+  /// for DecayResume::state; build it only when it is to be stored.
+  const std::function<std::vector<double>()>& state;
+};
+
+/// Continuing a free decay from a stored state (`hydroflex run --resume`): `state` from the
+/// DecaySample of step s (DecaySample::state), and the samples 0 … s recorded before it, which the
+/// result then holds as if computed (dofs × (s + 1), load modes × (s + 1)). A state that does not fit
+/// the run is a core::InputError on "checkpoint" of `file`.
+struct DecayResume {
+  std::vector<double> state;
+  MatrixX motion, velocity, load;
+  std::string file;
+};
+
 struct MotionOptions : WaveRunOptions {
   std::vector<RigidDof> dofs{RigidDof::surge, RigidDof::heave};
   RigidBodyModel body;
@@ -73,6 +98,10 @@ struct MotionOptions : WaveRunOptions {
   /// as frequency index `frequency` is done for every dof (during the last active parity group's
   /// runs), with the result so far (rao[frequency] is final).
   std::function<void(Eigen::Index frequency, const MotionResult& so_far)> on_frequency_done;
+  /// Incremental results of a free decay (optional): called at t = 0 and after every step. A
+  /// resumed decay (decay_resume) calls it from the step after the stored state.
+  std::function<void(const DecaySample&)> on_decay_sample;
+  std::optional<DecayResume> decay_resume;
   /// Load-only modes (ShipFlow's `load_modes`), e.g. the hinge modes of sectional-load cuts
   /// (hydroelastic::section_cut_modes): their generalised loads by force summation
   /// (load_modes.hpp) are returned in MotionResult::load. They are computed with the parity group of
