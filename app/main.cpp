@@ -137,12 +137,17 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   run->add_flag("--plot", plot_after, "Draw PNG plots of the results afterwards");
   run->add_flag("--resume", resume,
                 "Continue an interrupted run from its results.nc (same case, same output directory)");
+  bool force = false;
+  run->add_flag("--force", force, "Run even when the memory estimate exceeds this machine's memory");
 
   // check
   auto* check = app.add_subcommand(
       "check", "Validate a case file: print it resolved (defaults filled) or every problem");
   std::string check_case;
   check->add_option("case", check_case, "Case file (YAML)")->required();
+  bool check_force = false;
+  check->add_flag("--force", check_force,
+                  "Call the case valid even when its memory estimate exceeds this machine's");
 
   // plot
   auto* plot = app.add_subcommand("plot", "Draw PNG plots of a results.nc (docs/user/plots.md)");
@@ -183,6 +188,11 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       std::fputs(doc.resolved_text().c_str(), stdout);
       // The kind's report (stability estimates, warnings) on stderr, before the verdict line.
       for (const auto& line : prepared->check_report()) std::fprintf(stderr, "hydroflex: %s\n", line.c_str());
+      // The memory and wall-time estimate; a run that cannot fit is an input error unless forced.
+      if (const auto estimate = prepared->estimate()) {
+        std::fprintf(stderr, "hydroflex: %s\n", hydroflex::core::describe(*estimate).c_str());
+        hydroflex::core::check_fits_machine(*estimate, check_force, check_case);
+      }
       std::fprintf(stderr, "hydroflex: %s is valid\n", check_case.c_str());
       return kExitSuccess;
     }
@@ -211,6 +221,10 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     if (threads > 0) omp_set_num_threads(threads);
     auto doc = hydroflex::io::CaseDocument::load(run_case);
     auto prepared = hydroflex::cases::prepare_case(doc);
+    if (const auto estimate = prepared->estimate()) {
+      spdlog::info("{}", hydroflex::core::describe(*estimate));
+      hydroflex::core::check_fits_machine(*estimate, force, run_case);
+    }
     const fs::path out_dir =
         run_out.empty() ? fs::path("out") / fs::path(run_case).stem() : fs::path(run_out);
     // Refuses a second run into the same folder before anything in it is touched (the results

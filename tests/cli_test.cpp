@@ -115,6 +115,36 @@ TEST(Cli, RunWritesACompleteResultsFileAndSummary) {
   EXPECT_NE(r.output.find("water_entry run: complete"), std::string::npos) << r.output;
 }
 
+// The run estimate (issue 11): `check` prints the memory and the wall time; a run whose memory
+// exceeds the machine's (here a machine of 1 MB, HYDROFLEX_MACHINE_MEMORY_GB) is an input error in
+// `check` and in `run`, before anything is written, unless --force.
+TEST(Cli, ARunBeyondTheMachinesMemoryIsRefusedUnlessForced) {
+  const auto path = write_case("estimate.yaml",
+                               "case: diffraction\nbody: {shape: hemisphere, radius: 1.0}\ndofs: [heave]\n"
+                               "panels: {azimuth: 16, polar: 4}\nfree_surface: {outer_radius: 10.0}\n"
+                               "waves: {amplitude: 0.02, ka: [0.5], ramp_periods: 2, fit_periods: 2}\n");
+  const auto checked = run_cli("check " + path.string());
+  EXPECT_EQ(checked.exit_code, 0) << checked.output;
+  EXPECT_NE(checked.output.find("estimate: memory about"), std::string::npos) << checked.output;
+  EXPECT_NE(checked.output.find("wall time about"), std::string::npos) << checked.output;
+  const std::string small_machine = "HYDROFLEX_MACHINE_MEMORY_GB=0.000001 ";
+  const auto refused =
+      hydroflex::testing::run_command(small_machine + HYDROFLEX_CLI + " check " + path.string());
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("case: expected a run that fits this machine's"), std::string::npos)
+      << refused.output;
+  EXPECT_NE(refused.output.find("--force"), std::string::npos) << refused.output;
+  const auto forced =
+      hydroflex::testing::run_command(small_machine + HYDROFLEX_CLI + " check --force " + path.string());
+  EXPECT_EQ(forced.exit_code, 0) << forced.output;
+  const auto out = path.parent_path() / "estimate_out";
+  std::filesystem::remove_all(out);
+  const auto run = hydroflex::testing::run_command(small_machine + HYDROFLEX_CLI + " run " + path.string() +
+                                                   " -o " + out.string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(out / "results.nc"));
+}
+
 // `hydroflex mesh` end to end on an analytic hull: every mesh as .vtu plus the hydrostatics report.
 TEST(Cli, MeshWritesVtuFilesAndHydrostatics) {
   const auto path = write_case("mesh_wigley.yaml",

@@ -8,12 +8,14 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "hydroflex/core/log.hpp"
+#include "hydroflex/core/run_estimate.hpp"
 #include "hydroflex/core/run_summary.hpp"
 #include "hydroflex/io/case_reader.hpp"
 
@@ -47,6 +49,10 @@ class PreparedRun {
   /// Lines `hydroflex check` prints after validating (to stderr, before "is valid"): estimates
   /// worth knowing before a run, and warnings (lines starting with "warning:"). Cheap: no solve.
   [[nodiscard]] virtual std::vector<std::string> check_report() const { return {}; }
+  /// The run's memory and wall-time estimate (core/run_estimate.hpp): printed by `hydroflex check`;
+  /// `run` refuses a run whose memory does not fit the machine unless `--force`. Cheap: meshes, no
+  /// solve. Nothing for kinds that take seconds.
+  [[nodiscard]] virtual std::optional<core::RunEstimate> estimate() const { return std::nullopt; }
   /// Reads and validates every file the run reads later (hull files), exactly as `run` does, and
   /// the checks that need them (draft against the hull); no solve. `hydroflex check` calls it, so
   /// that a case it calls valid does not fail on its inputs in `run`. Throws core::InputError.

@@ -17,6 +17,7 @@
 #include "hydroflex/cases/rankine_case_input.hpp"
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/io/results_writer.hpp"
+#include "hydroflex/rankine/flow_estimate.hpp"
 
 namespace hydroflex::cases {
 
@@ -133,6 +134,21 @@ class DiffractionRun final : public PreparedRun {
   explicit DiffractionRun(DiffractionInput input) : input_(std::move(input)) {}
 
   [[nodiscard]] bool can_resume() const override { return true; }
+
+  [[nodiscard]] std::optional<core::RunEstimate> estimate() const override {
+    const auto setup = make_rankine_setup(input_.rankine);
+    rankine::WaveRunOptions options = setup.wave;
+    options.frequencies = input_.waves.frequencies;
+    options.ramp_periods = input_.waves.ramp_periods;
+    options.fit_periods = input_.waves.fit_periods;
+    core::RunEstimate e;
+    rankine::add_flow_estimate(
+        e,
+        rankine::wave_run_shape(setup.hemisphere.body.size(), setup.hemisphere.free_surface.size(), options,
+                                input_.dofs),
+        "regular waves");
+    return e;
+  }
 
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();

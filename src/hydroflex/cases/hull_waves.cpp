@@ -30,6 +30,7 @@
 #include "hydroflex/geometry/mass_distribution.hpp"
 #include "hydroflex/hydroelastic/cut_loads.hpp"
 #include "hydroflex/io/results_writer.hpp"
+#include "hydroflex/rankine/flow_estimate.hpp"
 #include "hydroflex/rankine/nonlinear_froude_krylov.hpp"
 #include "hydroflex/waves/airy_wave.hpp"
 #include "hydroflex/waves/ramped_wave.hpp"
@@ -212,6 +213,29 @@ struct HullDiffractionInput {
   std::string case_text;
 };
 
+/// The memory and wall-time estimate of a hull wave run (diffraction, motions in waves or a decay of
+/// `decay_duration` s), with the weakly nonlinear loads when `nonlinear`: the flow's cost model.
+core::RunEstimate hull_waves_estimate(const HullRankineInput& input, const HullWavesInput& waves,
+                                      const std::vector<rankine::RigidDof>& dofs, bool decay,
+                                      bool nonlinear) {
+  const PlacedHullFlow flow = place_hull_flow(input, false);
+  const auto& setup = flow.setup;
+  rankine::FlowRunShape shape;
+  if (decay) {
+    shape.body_unknowns = setup.body.size();
+    shape.free_surface_unknowns = setup.free_surface.size();
+    shape.steps = std::ceil(setup.options.duration / setup.options.time_step);
+  } else {
+    shape = rankine::wave_run_shape(setup.body.size(), setup.free_surface.size(),
+                                    hull_wave_options(flow, waves, input.water.gravity), dofs);
+  }
+  core::RunEstimate e;
+  rankine::add_flow_estimate(e, shape, decay ? "free decay" : "regular waves");
+  if (nonlinear)
+    rankine::add_nonlinear_load_estimate(e, flow.floating.placed.full().num_panels(), shape.steps);
+  return e;
+}
+
 class HullDiffractionRun final : public PreparedRun {
  public:
   explicit HullDiffractionRun(HullDiffractionInput input) : input_(std::move(input)) {}
@@ -284,6 +308,10 @@ class HullDiffractionRun final : public PreparedRun {
 
   std::vector<std::string> check_report() const override {
     return hull_waves_check_report(input_.rankine, input_.waves);
+  }
+
+  [[nodiscard]] std::optional<core::RunEstimate> estimate() const override {
+    return hull_waves_estimate(input_.rankine, input_.waves, input_.dofs, false, false);
   }
 
  private:
@@ -727,6 +755,11 @@ class HullMotionsRun final : public PreparedRun {
     const FloatingHull hull = float_hull(input_.rankine.hull, input_.rankine.condition, input_.rankine.water);
     if (input_.mass_distribution) (void)geometry::read_mass_distribution(*input_.mass_distribution);
     if (input_.sectional_loads) check_cuts_on_hull(hull, *input_.sectional_loads, input_.case_file);
+  }
+
+  [[nodiscard]] std::optional<core::RunEstimate> estimate() const override {
+    return hull_waves_estimate(input_.rankine, input_.waves, input_.dofs, input_.decay.has_value(),
+                               input_.nonlinear.active());
   }
 
   std::vector<std::string> check_report() const override {

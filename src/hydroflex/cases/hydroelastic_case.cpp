@@ -27,6 +27,7 @@
 #include "hydroflex/hydroelastic/modal_ship.hpp"
 #include "hydroflex/hydroelastic/modal_slamming.hpp"
 #include "hydroflex/io/results_writer.hpp"
+#include "hydroflex/rankine/flow_estimate.hpp"
 #include "hydroflex/slamming/ship_slamming_sections.hpp"
 #include "hydroflex/waves/airy_wave.hpp"
 #include "hydroflex/waves/ramped_wave.hpp"
@@ -347,12 +348,7 @@ class HydroelasticRun final : public PreparedRun {
     }
     use_nonlinear(flow, {ship.get(), unslammed.get()}, input_.waves ? &ramped_wave : nullptr);
     const double encounter = input_.waves ? std::abs(options.encounter_frequency(omega)) : 0.0;
-    // Duration: the given one, or the ramp plus 10 encounter periods (calm water: 40 √(L/g)).
-    double duration = input_.rankine.settings.duration;
-    if (!(duration > 0.0))
-      duration = input_.waves ? (input_.waves->ramp_periods + 10.0) * 2.0 * core::kPi / encounter
-                              : flow.setup.options.duration;
-    const auto steps = static_cast<std::size_t>(std::llround(duration / options.time_step));
+    const auto steps = run_steps(flow);
 
     std::vector<double> wet(static_cast<std::size_t>(n), 0.0);
     for (Eigen::Index i = 0; i < n; ++i)
@@ -713,6 +709,32 @@ class HydroelasticRun final : public PreparedRun {
     return so;
   }
 
+  /// The flow's cost model for the steps of the run (the ship, and the ship without slamming of
+  /// `split_whipping`, each with its operators), the GWM tables, and the nonlinear loads.
+  [[nodiscard]] std::optional<core::RunEstimate> estimate() const override {
+    const PlacedHullFlow flow = place_hull_flow(input_.rankine, false);
+    const bool twin = input_.split_whipping && input_.slamming && input_.slamming->active();
+    const double ships = twin ? 2.0 : 1.0;
+    rankine::FlowRunShape shape;
+    shape.body_unknowns = flow.setup.body.size();
+    shape.free_surface_unknowns = flow.setup.free_surface.size();
+    shape.groups = twin ? 2 : 1;  // each ship assembles and factorises its own flow
+    shape.groups_held = shape.groups;
+    shape.steps = ships * static_cast<double>(run_steps(flow));
+    core::RunEstimate e;
+    rankine::add_flow_estimate(e, shape, twin ? "ship and ship without slamming" : "ship");
+    if (input_.slamming && input_.slamming->active()) {
+      int sections = 0;
+      for (const auto& r : input_.slamming->options.resolved_regions()) sections += r.num_sections;
+      slamming::add_table_estimate(
+          e, static_cast<std::size_t>(sections),
+          static_cast<std::size_t>(input_.slamming->options.table.num_contact_points));
+    }
+    if (input_.nonlinear.active())
+      rankine::add_nonlinear_load_estimate(e, flow.floating.placed.full().num_panels(), shape.steps);
+    return e;
+  }
+
   /// The grid and its free-surface stability estimate, the time-step limits of the modes retained
   /// (from the dry frequencies: the wet ones are lower, so the limits are conservative), the slamming
   /// sections and a memory estimate. No solve.
@@ -786,6 +808,24 @@ class HydroelasticRun final : public PreparedRun {
     for (auto* s : ships)
       if (s != nullptr) s->use_nonlinear_loads(hull, wave, input_.nonlinear.stretching);
   }
+  /// Steps of the run: the given duration, or the ramp plus 10 encounter periods (calm water: the
+  /// flow's default, 40 √(L/g)).
+  [[nodiscard]] std::size_t run_steps(const PlacedHullFlow& flow) const {
+    double duration = input_.rankine.settings.duration;
+    if (!(duration > 0.0)) {
+      if (input_.waves) {
+        // ω_e from the set-up's speed (`check` places the flow without its basis flow).
+        const double omega = 2.0 * core::kPi / input_.waves->period;
+        const double encounter = std::abs(omega - omega * omega / input_.rankine.water.gravity *
+                                                      flow.setup.speed * std::cos(input_.waves->heading));
+        duration = (input_.waves->ramp_periods + 10.0) * 2.0 * core::kPi / encounter;
+      } else {
+        duration = flow.setup.options.duration;
+      }
+    }
+    return static_cast<std::size_t>(std::llround(duration / flow.setup.options.time_step));
+  }
+
   [[nodiscard]] std::string nonlinear_line(const PlacedHullFlow& flow) const {
     return fmt::format(
         "nonlinear: Froude-Krylov and restoring on the deformed hull up to the deck ({} panels, full), {} "

@@ -20,6 +20,7 @@
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/coupling/ship_section_loads.hpp"
 #include "hydroflex/io/results_writer.hpp"
+#include "hydroflex/rankine/flow_estimate.hpp"
 #include "hydroflex/rankine/motion_solver.hpp"
 
 namespace hydroflex::cases {
@@ -260,6 +261,27 @@ class MotionsRun final : public PreparedRun {
   explicit MotionsRun(MotionsInput input) : input_(std::move(input)) {}
 
   [[nodiscard]] bool can_resume() const override { return true; }
+
+  [[nodiscard]] std::optional<core::RunEstimate> estimate() const override {
+    const auto setup = make_rankine_setup(input_.rankine);
+    rankine::FlowRunShape shape;
+    if (input_.decay) {
+      shape.body_unknowns = setup.hemisphere.body.size();
+      shape.free_surface_unknowns = setup.hemisphere.free_surface.size();
+      shape.steps = std::ceil(input_.rankine.duration.value_or(setup.hemisphere.options.duration) /
+                              setup.wave.time_step);
+    } else {
+      rankine::WaveRunOptions options = setup.wave;
+      options.frequencies = input_.waves.frequencies;
+      options.ramp_periods = input_.waves.ramp_periods;
+      options.fit_periods = input_.waves.fit_periods;
+      shape = rankine::wave_run_shape(setup.hemisphere.body.size(), setup.hemisphere.free_surface.size(),
+                                      options, input_.dofs);
+    }
+    core::RunEstimate e;
+    rankine::add_flow_estimate(e, shape, input_.decay ? "free decay" : "regular waves");
+    return e;
+  }
 
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();

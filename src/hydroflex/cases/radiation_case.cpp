@@ -21,6 +21,7 @@
 #include "hydroflex/geometry/free_surface_grid.hpp"
 #include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/io/vtk_series_writer.hpp"
+#include "hydroflex/rankine/flow_estimate.hpp"
 #include "hydroflex/rankine/hemisphere_mesh.hpp"
 #include "hydroflex/rankine/hemisphere_radiation.hpp"
 
@@ -278,6 +279,21 @@ class RadiationRun final : public PreparedRun {
   }
 
   [[nodiscard]] bool can_resume() const override { return true; }
+
+  [[nodiscard]] std::optional<core::RunEstimate> estimate() const override {
+    const auto setup = rankine::hemisphere_radiation_setup(input_.settings, input_.gravity);
+    auto options = setup.options;
+    if (input_.time_step) options.time_step = *input_.time_step;
+    if (input_.duration) options.duration = *input_.duration;
+    rankine::FlowRunShape shape;
+    shape.body_unknowns = setup.body.size();
+    shape.free_surface_unknowns = setup.free_surface.size();
+    shape.groups = rankine::group_dofs_by_parity(input_.dofs, true).size();
+    shape.steps = static_cast<double>(input_.dofs.size()) * static_cast<double>(options.num_steps());
+    core::RunEstimate e;
+    rankine::add_flow_estimate(e, shape, "impulse responses");
+    return e;
+  }
 
   std::vector<std::string> check_report() const override {
     const StabilityEstimate estimate = estimate_free_surface_stability(input_.settings, input_.gravity);

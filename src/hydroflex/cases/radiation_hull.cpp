@@ -19,6 +19,7 @@
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/io/results_writer.hpp"
+#include "hydroflex/rankine/flow_estimate.hpp"
 
 // ---------------------------------------------------------------------------------------------
 // `case: radiation` with a `hull:` block.
@@ -137,6 +138,19 @@ class HullRadiationRun final : public PreparedRun {
 
   void check_inputs() const override {
     (void)float_hull(input_.rankine.hull, input_.rankine.condition, input_.rankine.water);
+  }
+
+  [[nodiscard]] std::optional<core::RunEstimate> estimate() const override {
+    const PlacedHullFlow flow = place_hull_flow(input_.rankine, false);
+    auto options = flow.setup.options;
+    rankine::FlowRunShape shape;
+    shape.body_unknowns = flow.setup.body.size();
+    shape.free_surface_unknowns = flow.setup.free_surface.size();
+    shape.groups = rankine::group_dofs_by_parity(input_.dofs, false).size();
+    shape.steps = static_cast<double>(input_.dofs.size()) * static_cast<double>(options.num_steps());
+    core::RunEstimate e;
+    rankine::add_flow_estimate(e, shape, "impulse responses");
+    return e;
   }
 
   std::vector<std::string> check_report() const override {

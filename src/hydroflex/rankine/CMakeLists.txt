@@ -5,7 +5,8 @@ hydroflex_add_sources(panel.cpp panel_integrals.cpp symmetry.cpp hemisphere_mesh
                       boundary_problem.cpp surface_basis.cpp rigid_modes.cpp free_surface_filter.cpp
                       free_surface_marcher.cpp radiation_solver.cpp hemisphere_radiation.cpp)
 hydroflex_add_sources(diffraction_solver.cpp motion_solver.cpp basis_flow.cpp)
-hydroflex_add_sources(nonlinear_froude_krylov.cpp surface_gradient.cpp ship_flow.cpp ship_mesh.cpp load_modes.cpp)
+hydroflex_add_sources(nonlinear_froude_krylov.cpp surface_gradient.cpp ship_flow.cpp ship_mesh.cpp load_modes.cpp
+                      flow_estimate.cpp)
 hydroflex_add_test(panel_integrals_test LABELS unit rankine)
 hydroflex_add_test(boundary_problem_test LABELS unit rankine)
 hydroflex_add_test(dense_lu_test LABELS unit rankine)
