@@ -48,7 +48,8 @@ bench: deps
 	@for b in $$(find build/release -type f -name '*_benchmark' -perm -u+x | sort); do echo "== $$b"; $$b --benchmark_min_time=0.2 || exit 1; done
 
 # libFuzzer targets of the readers (clang, ASan/UBSan), FUZZ_SECONDS each (default 600):
-# scripts/run-fuzz, results in build/fuzz/summary.txt. Not part of `make test`.
+# scripts/run-fuzz, results in build/fuzz/summary.txt. Not part of `make test`, which runs the same
+# targets for 3 s each without libFuzzer (ctest fuzz_smoke_<target>).
 FUZZ_SECONDS ?= 600
 fuzz: deps
 	FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) scripts/run-fuzz

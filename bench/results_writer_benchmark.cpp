@@ -7,8 +7,10 @@
 
 #include <filesystem>
 #include <memory>
+#include <utility>
 #include <vector>
 
+#include "hydroflex/core/state_buffer.hpp"
 #include "hydroflex/io/results_writer.hpp"
 
 namespace {
@@ -37,11 +39,12 @@ struct ShipRecord {
       per_section.push_back(writer.add_time_series({name, {"time", "section"}, "N", "x"}));
     sensors = writer.add_time_series({"sensor_pressure", {"time", "sensor"}, "Pa", "x"});
   }
-  void record(ResultsWriter& writer, double t) const {
+  void record(ResultsWriter& writer, double t, std::vector<double>* checkpoint = nullptr) const {
     writer.begin_step(t);
     for (auto id : scalars) writer.set(id, t);
     for (auto id : per_section) writer.set(id, section_values);
     writer.set(sensors, sensor_values);
+    if (checkpoint != nullptr) writer.set_checkpoint(std::move(*checkpoint));
     writer.end_step();
   }
 };
@@ -105,5 +108,49 @@ void BM_FlushAfter(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FlushAfter)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+// The checkpoint of a coupled DTC run (issue 11: < 1 s): two ships (split_whipping), each a
+// ShipFlow of one parity group with 4 000 free-surface panels (step, ζ, ψ^{n+½}, ψ^{n−½}) and a
+// modal state of 10 modes (t, q, q̇, q̈, 4 cut modes' forces), 41 GWM sections' event states (4
+// numbers each): built with core::StateWriter as the run builds it, set, and flushed with 100 new
+// steps. range(0) = 0: the same flush without a checkpoint (the difference is the checkpoint's cost).
+void BM_CheckpointOfACoupledDtcRun(benchmark::State& state) {
+  std::filesystem::remove_all(bench_dir());
+  ResultsWriter writer(bench_dir(), {.case_kind = "bench"}, {.flush_interval_s = 1e9, .write_csv = false});
+  const ShipRecord record(writer);
+  const hydroflex::core::VectorX surface = hydroflex::core::VectorX::Constant(4000, 0.1);
+  const hydroflex::core::VectorX modal = hydroflex::core::VectorX::Constant(10, 0.2);
+  const hydroflex::core::VectorX cuts = hydroflex::core::VectorX::Constant(4, 0.3);
+  double t = 0.0;
+  std::size_t doubles = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (int i = 0; i < 99; ++i) {
+      record.record(writer, t);
+      t += 1e-3;
+    }
+    state.ResumeTiming();
+    std::vector<double> checkpoint;
+    if (state.range(0) != 0) {
+      hydroflex::core::StateWriter out;
+      for (int ship = 0; ship < 2; ++ship) {
+        out.put(t);
+        for (int k = 0; k < 3; ++k) out.put(modal);
+        out.put(cuts);
+        out.put(1.0);  // parity groups
+        out.put(1000.0);
+        for (int k = 0; k < 3; ++k) out.put(surface);
+      }
+      for (int s = 0; s < 41 * 4; ++s) out.put(0.5);
+      doubles = out.data().size();
+      checkpoint = out.release();
+    }
+    record.record(writer, t, state.range(0) != 0 ? &checkpoint : nullptr);
+    t += 1e-3;
+    writer.flush();
+  }
+  state.counters["checkpoint_doubles"] = static_cast<double>(doubles);
+}
+BENCHMARK(BM_CheckpointOfACoupledDtcRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
