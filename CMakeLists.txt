@@ -38,3 +38,11 @@ endif()
 if(HYDROFLEX_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+# What the optimised stage of `make test` builds (Makefile test-fast): the CLI, every test program
+# with a label other than unit (hydroflex_add_test) and the benchmarks (so that they keep building).
+if(TARGET heavy_tests)
+  add_dependencies(heavy_tests hydroflex_cli)
+  if(TARGET benchmarks)
+    add_dependencies(heavy_tests benchmarks)
+  endif()
+endif()

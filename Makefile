@@ -21,13 +21,15 @@ demo: deps
 	build/release/app/hydroflex plot $(DEMO_OUT)/results.nc -o $(DEMO_OUT)
 	@echo "demo: results in $(DEMO_OUT)/results.nc, CSV and PNG plots in $(DEMO_OUT)/"
 
-# The default suite: the ASan/UBSan build runs the unit tests, then the CI build (warnings as
-# errors) runs every test not labelled `slow` (unit, integration, validation, python).
+# The default suite, each test in one build: the ASan/UBSan build (warnings as errors) builds
+# everything and runs the unit tests and the bad-input catalogue (label sanitize); the optimised CI
+# build (warnings as errors) builds the CLI, the benchmarks and the other test programs (target
+# heavy_tests) and runs every test labelled integration, validation, cli or python, except `slow`.
 test: deps test-sanitize test-fast
 
 test-fast:
 	@test -f build/ci/CMakeCache.txt || cmake --preset ci
-	cmake --build build/ci -j $(JOBS)
+	cmake --build build/ci -j $(JOBS) --target heavy_tests
 	ctest --preset ci
 
 test-sanitize:

@@ -22,6 +22,21 @@ function(hydroflex_add_test name)
   # labels); GoogleTest prints each TEST's result, ctest --output-on-failure shows them on failure.
   add_test(NAME ${name} COMMAND ${name} --gtest_color=no WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+  # The optimised stage of `make test` builds and runs only the tests with another label than unit
+  # (integration, validation, cli, python: target `heavy_tests`, test preset ci); the unit tests run
+  # in the ASan/UBSan build (test preset dev), which also treats warnings as errors.
+  set(_heavy FALSE)
+  foreach(label ${ARG_LABELS})
+    if(label MATCHES "^(integration|validation|cli|python)$")
+      set(_heavy TRUE)
+    endif()
+  endforeach()
+  if(_heavy)
+    if(NOT TARGET heavy_tests)
+      add_custom_target(heavy_tests)
+    endif()
+    add_dependencies(heavy_tests ${name})
+  endif()
 endfunction()
 
 # Library sources of a module folder: hydroflex_add_sources(foo.cpp bar.cpp) adds them to

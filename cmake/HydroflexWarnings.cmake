@@ -1,4 +1,4 @@
-# Warning flags for every hydroflex target (style.md §2.6): errors in CI only.
+# Warning flags for every hydroflex target (style.md §2.6): errors in the dev and ci presets.
 add_library(hydroflex_warnings INTERFACE)
 target_compile_options(hydroflex_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
@@ -8,4 +8,9 @@ target_compile_options(hydroflex_warnings INTERFACE
   -Wno-missing-field-initializers)
 if(HYDROFLEX_WERROR)
   target_compile_options(hydroflex_warnings INTERFACE -Werror)
+endif()
+if(HYDROFLEX_SANITIZERS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # With the sanitizers' instrumentation GCC 12 reports false maybe-uninitialized warnings inside
+  # libstdc++ (std::regex's std::function); the optimised build keeps the warning.
+  target_compile_options(hydroflex_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()

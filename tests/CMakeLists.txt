@@ -3,7 +3,8 @@ hydroflex_add_test(cli_test LABELS integration cli)
 target_compile_definitions(cli_test PRIVATE HYDROFLEX_CLI="$<TARGET_FILE:hydroflex_cli>")
 add_dependencies(cli_test hydroflex_cli)
 # The bad-input catalogue: malformed case and hull files through the CLI (exit code + message).
-hydroflex_add_test(bad_inputs_test LABELS integration cli)
+# Also in the ASan/UBSan suite (label sanitize): the catalogue runs through the sanitized CLI there.
+hydroflex_add_test(bad_inputs_test LABELS integration cli sanitize)
 target_compile_definitions(bad_inputs_test PRIVATE HYDROFLEX_CLI="$<TARGET_FILE:hydroflex_cli>")
 add_dependencies(bad_inputs_test hydroflex_cli)
 

@@ -100,6 +100,14 @@ class WaterEntryRun final : public PreparedRun {
 
   [[nodiscard]] bool can_resume() const override { return true; }
 
+  /// The GWM table and the time loop.
+  [[nodiscard]] std::optional<core::RunEstimate> estimate() const override {
+    core::RunEstimate e;
+    slamming::add_table_estimate(e, 1, static_cast<std::size_t>(input_.table_options.num_contact_points));
+    slamming::add_water_entry_estimate(e, std::ceil(input_.motion.duration / input_.motion.time_step));
+    return e;
+  }
+
   core::RunSummary run(const RunContext& context) override {
     const auto start = std::chrono::steady_clock::now();
     auto table = std::make_shared<const slamming::ContactPointTable>(*input_.contour, input_.table_options);

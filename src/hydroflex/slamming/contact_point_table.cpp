@@ -1,5 +1,7 @@
 #include "hydroflex/slamming/contact_point_table.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -323,6 +325,17 @@ std::vector<std::shared_ptr<const ContactPointTable>> build_contact_point_tables
     if (e) std::rethrow_exception(e);
   }
   return tables;
+}
+
+void add_table_estimate(core::RunEstimate& estimate, std::size_t sections, std::size_t contact_points) {
+  // BM_Dtc41BowSectionsPreprocess: 2.75 s of CPU for 41 sections x 100 contact points; tables of
+  // about 0.8 MB per section of 100 contact points.
+  constexpr double kSecondsPerContactPoint = 0.7e-3;
+  constexpr double kBytesPerContactPoint = 8.0e3;
+  const double n = static_cast<double>(sections) * static_cast<double>(contact_points);
+  estimate.add(fmt::format("GWM tables {} x {} contact points {}", sections, contact_points,
+                           core::describe_duration(n * kSecondsPerContactPoint)),
+               n * kSecondsPerContactPoint, n * kBytesPerContactPoint);
 }
 
 }  // namespace hydroflex::slamming

@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hydroflex/core/run_estimate.hpp"
 #include "hydroflex/slamming/conformal_map.hpp"
 #include "hydroflex/slamming/section_contour.hpp"
 
@@ -121,5 +122,10 @@ class ContactPointTable {
 /// Builds one table per contour, in parallel over contours (OpenMP).
 std::vector<std::shared_ptr<const ContactPointTable>> build_contact_point_tables(
     const std::vector<SectionContour>& contours, const ContactPointTableOptions& options);
+
+/// Adds the preprocessing of `sections` GWM tables of `contact_points` each to `estimate` (a few
+/// Schwarz–Christoffel maps per contact point, one core; docs/performance.md "Run estimates"; a
+/// cache hit costs a tenth of it).
+void add_table_estimate(core::RunEstimate& estimate, std::size_t sections, std::size_t contact_points);
 
 }  // namespace hydroflex::slamming

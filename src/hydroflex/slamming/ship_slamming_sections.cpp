@@ -787,15 +787,4 @@ double project_on_mode(const std::vector<std::array<double, 2>>& strips,
   return q;
 }
 
-void add_table_estimate(core::RunEstimate& estimate, std::size_t sections, std::size_t contact_points) {
-  // BM_Dtc41BowSectionsPreprocess: 2.75 s of CPU for 41 sections x 100 contact points; tables of
-  // about 0.8 MB per section of 100 contact points.
-  constexpr double kSecondsPerContactPoint = 0.7e-3;
-  constexpr double kBytesPerContactPoint = 8.0e3;
-  const double n = static_cast<double>(sections) * static_cast<double>(contact_points);
-  estimate.add(fmt::format("GWM tables {} x {} contact points {}", sections, contact_points,
-                           core::describe_duration(n * kSecondsPerContactPoint)),
-               n * kSecondsPerContactPoint, n * kBytesPerContactPoint);
-}
-
 }  // namespace hydroflex::slamming

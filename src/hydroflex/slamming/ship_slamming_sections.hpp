@@ -28,7 +28,6 @@
 #include <string_view>
 #include <vector>
 
-#include "hydroflex/core/run_estimate.hpp"
 #include "hydroflex/geometry/hull_mesh.hpp"
 #include "hydroflex/geometry/section_cut.hpp"
 #include "hydroflex/slamming/slamming_section.hpp"
@@ -329,10 +328,5 @@ class ShipSlammingSections {
                                      const std::vector<double>& sectional_force,
                                      const std::vector<double>& node_x,
                                      const std::vector<double>& mode_shape);
-
-/// Adds the preprocessing of `sections` GWM tables of `contact_points` each to `estimate` (a few
-/// Schwarz–Christoffel maps per contact point, one core; docs/performance.md "Run estimates"; a
-/// cache hit costs a tenth of it).
-void add_table_estimate(core::RunEstimate& estimate, std::size_t sections, std::size_t contact_points);
 
 }  // namespace hydroflex::slamming

@@ -219,4 +219,10 @@ std::size_t run_water_entry(SlammingSection& section, const WaterEntryMotion& mo
   return num_steps;
 }
 
+void add_water_entry_estimate(core::RunEstimate& estimate, double steps) {
+  constexpr double kSecondsPerStep = 3e-6;  // calibrated: docs/performance.md "Run estimates"
+  estimate.add(fmt::format("{:.3g} steps {}", steps, core::describe_duration(steps * kSecondsPerStep)),
+               steps * kSecondsPerStep, 0.0);
+}
+
 }  // namespace hydroflex::slamming

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "hydroflex/core/run_estimate.hpp"
 #include "hydroflex/slamming/slamming_section.hpp"
 
 namespace hydroflex::slamming {
@@ -69,5 +70,10 @@ struct WaterEntryCheckpoint {
 std::size_t run_water_entry(SlammingSection& section, const WaterEntryMotion& motion,
                             const std::function<void(const WaterEntrySample&)>& record,
                             const std::optional<WaterEntryCheckpoint>& resume_from = std::nullopt);
+
+/// Adds the time loop of a water-entry run of `steps` steps to `estimate` (the section's load, its
+/// sensors and one recorded step with CSV copies, kSecondsPerStep each; docs/performance.md "Run
+/// estimates").
+void add_water_entry_estimate(core::RunEstimate& estimate, double steps);
 
 }  // namespace hydroflex::slamming
