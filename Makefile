@@ -2,10 +2,10 @@
 # both install the Debian packages first (scripts/install-deps, a no-op when all are present).
 SHELL := /bin/bash
 JOBS ?= $(shell nproc)
-DEMO_CASE ?= validation/wedge_drop_30deg_0p5m/case.yaml
+DEMO_CASE ?= examples/hydroelastic_dtc_case17_demo.yaml
 DEMO_OUT ?= out/demo
 
-.PHONY: deps demo test test-fast test-sanitize validation bench fuzz format lint clean
+.PHONY: deps demo table1 test test-fast test-sanitize validation bench fuzz format lint clean
 
 deps:
 	@scripts/install-deps
@@ -13,10 +13,13 @@ deps:
 build/release/CMakeCache.txt: | deps
 	cmake --preset release
 
-# Run the default case and write results.nc, CSV copies and PNG plots to out/demo/.
+# Run the default case (the seed's Table 1 case 17 on the DTC at full scale, shortened; the DTC
+# cases read the full-scale hull written by validation/dtc_table1/make_full_scale_hull.py) and write
+# results.nc, CSV copies and PNG plots to out/demo/.
 demo: deps
 	@test -f build/release/CMakeCache.txt || cmake --preset release
 	cmake --build build/release --target hydroflex_cli -j $(JOBS)
+	python3 validation/dtc_table1/make_full_scale_hull.py
 	build/release/app/hydroflex run $(DEMO_CASE) -o $(DEMO_OUT)
 	build/release/app/hydroflex plot $(DEMO_OUT)/results.nc -o $(DEMO_OUT)
 	@echo "demo: results in $(DEMO_OUT)/results.nc, CSV and PNG plots in $(DEMO_OUT)/"
@@ -36,6 +39,19 @@ test-sanitize:
 	@test -f build/dev/CMakeCache.txt || cmake --preset dev
 	cmake --build build/dev -j $(JOBS)
 	ctest --preset dev
+
+# The seed's Table 1 on the DTC (validation/dtc_table1/SOURCE.md): the six coupled cases at full
+# scale, each with its plots, in out/dtc_table1/<case>/, then the numbers of docs/validation.md.
+TABLE1_CASES ?= 14-2D 17 18 411 52 58
+table1: deps
+	@test -f build/release/CMakeCache.txt || cmake --preset release
+	cmake --build build/release --target hydroflex_cli -j $(JOBS)
+	python3 validation/dtc_table1/make_full_scale_hull.py
+	@for c in $(TABLE1_CASES); do \
+	  build/release/app/hydroflex run validation/dtc_table1/case_$$c.yaml -o out/dtc_table1/$$c || exit 1; \
+	  build/release/app/hydroflex plot out/dtc_table1/$$c/results.nc -o out/dtc_table1/$$c || exit 1; \
+	done
+	python3 validation/scripts/dtc_table1_summary.py $(foreach c,$(TABLE1_CASES),out/dtc_table1/$(c)/results.nc)
 
 # Long validation runs (label `validation`, `slow` included).
 validation: deps
