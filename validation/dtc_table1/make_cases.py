@@ -8,6 +8,7 @@ Run after changing anything here:
 """
 import math
 import os
+import re
 import dtc_geometry as geo
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -149,9 +150,7 @@ def main():
             "# Written by make_cases.py.\n"
             "#   hydroflex run validation/dtc_table1/ring_2node.yaml -o out/dtc_table1/ring_2node\n")
     body = case_text("ring", 15.4, 1.0, 180, 0.0, "bow", bow, hull, "dtc_segment_masses.csv", 3, ring)
-    body = body.split("waves:")[0].replace("# ramp 3 + 3 encounter periods of 14.341 s", "")
-    body = body.replace("# ramp 3 + 3 encounter periods of 15.400 s", "")
-    import re
+    body = body.split("waves:")[0]   # calm water: no waves, slamming or sensors
     body = re.sub(r"time: \{[^}]*\}.*\n", f"time: {{time_step: {TIME_STEP:g}, duration: 30}}\n", body)
     body += "initial: {mode: vertical_bending_2node, value: 100.0}\nsectional_loads: {cuts_x: [177.5]}\n"
     with open(os.path.join(HERE, "ring_2node.yaml"), "w") as f:
