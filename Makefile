@@ -19,7 +19,7 @@ build/release/CMakeCache.txt: | deps
 demo: deps
 	@test -f build/release/CMakeCache.txt || cmake --preset release
 	cmake --build build/release --target hydroflex_cli -j $(JOBS)
-	python3 validation/dtc_table1/make_full_scale_hull.py
+	/usr/bin/python3 validation/dtc_table1/make_full_scale_hull.py
 	build/release/app/hydroflex run $(DEMO_CASE) -o $(DEMO_OUT)
 	build/release/app/hydroflex plot $(DEMO_OUT)/results.nc -o $(DEMO_OUT)
 	@echo "demo: results in $(DEMO_OUT)/results.nc, CSV and PNG plots in $(DEMO_OUT)/"
@@ -46,12 +46,12 @@ TABLE1_CASES ?= 14-2D 17 18 411 52 58
 table1: deps
 	@test -f build/release/CMakeCache.txt || cmake --preset release
 	cmake --build build/release --target hydroflex_cli -j $(JOBS)
-	python3 validation/dtc_table1/make_full_scale_hull.py
+	/usr/bin/python3 validation/dtc_table1/make_full_scale_hull.py
 	@for c in $(TABLE1_CASES); do \
 	  build/release/app/hydroflex run validation/dtc_table1/case_$$c.yaml -o out/dtc_table1/$$c || exit 1; \
 	  build/release/app/hydroflex plot out/dtc_table1/$$c/results.nc -o out/dtc_table1/$$c || exit 1; \
 	done
-	python3 validation/scripts/dtc_table1_summary.py $(foreach c,$(TABLE1_CASES),out/dtc_table1/$(c)/results.nc)
+	/usr/bin/python3 validation/scripts/dtc_table1_summary.py $(foreach c,$(TABLE1_CASES),out/dtc_table1/$(c)/results.nc)
 
 # Long validation runs (label `validation`, `slow` included).
 validation: deps
