@@ -9,6 +9,8 @@ Run after changing anything here:
 import math
 import os
 import re
+import yaml
+
 import dtc_geometry as geo
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -119,6 +121,40 @@ sensors:
 """ + "\n".join(sensor_rows) + "\n"
 
 
+def model_scale(text, header):
+    """The full-scale case text at model scale 1:59.407 by Froude scaling (SOURCE.md), the hull
+    file of openfoam-examples itself; the sea-water density is kept (an exact scaling)."""
+    s = geo.SCALE
+    r = math.sqrt(s)
+    case = yaml.safe_load(text)
+    case["hull"] = {"file": geo.STL, "format": "stl"}
+    for key in ("draft", "lcg", "vcg"):
+        case["condition"][key] = round(case["condition"][key] / s, 7)
+    case["speed"] = round(case["speed"] / r, 6)
+    case["time"] = {"time_step": round(case["time"]["time_step"] / r, 7),
+                    "duration": round(case["time"]["duration"] / r, 4)}
+    beam = case["structure"]["beam"]
+    beam["x_aft"] = round(beam["x_aft"] / s, 6)
+    beam["length"] = round(beam["length"] / s, 6)
+    for row in beam["sections"]:
+        row.update({"x": round(row["x"] / s, 6), "mass_per_length": round(row["mass_per_length"] / s ** 2, 6),
+                    "bending_stiffness_vertical": float(f"{float(row['bending_stiffness_vertical']) / s ** 5:.6e}"),
+                    "shear_stiffness_vertical": float(f"{float(row['shear_stiffness_vertical']) / s ** 3:.6e}"),
+                    "neutral_axis_z": round(row["neutral_axis_z"] / s, 6),
+                    "mass_centre_z": round(row["mass_centre_z"] / s, 6)})
+    beam["point_masses_file"] = "dtc_segment_masses_model_scale.csv"
+    beam["target_two_node_frequency"] = round(beam["target_two_node_frequency"] * r, 5)
+    case["waves"]["height"] = round(case["waves"]["height"] / s, 6)
+    case["waves"]["period"] = round(case["waves"]["period"] / r, 6)
+    case["sectional_loads"]["cuts_x"] = [round(x / s, 6) for x in case["sectional_loads"]["cuts_x"]]
+    case["slamming"]["x_range"] = [round(x / s, 6) for x in case["slamming"]["x_range"]]
+    for sensor in case["sensors"]:
+        sensor["position"] = [round(v / s, 6) for v in sensor["position"]]
+        if "size" in sensor:
+            sensor["size"] = [round(v / s, 6) for v in sensor["size"]]
+    return header + "\n" + yaml.safe_dump(case, sort_keys=False, default_flow_style=None, width=110)
+
+
 def main():
     tri = geo.read_triangles()
     bow, stern = layout(tri)
@@ -134,6 +170,13 @@ def main():
                          "dtc_segment_masses.csv", STEADY_PERIODS, header)
         with open(os.path.join(HERE, f"case_{name}.yaml"), "w") as f:
             f.write(text)
+    header = ("# The seed's Table 1 case 17 on the DTC at MODEL scale 1:59.407 (Froude scaling of case_17.yaml,\n"
+              "# sea-water density kept; SOURCE.md): the same run as a tank test would make it, on the unscaled\n"
+              "# STL of openfoam-examples. Written by make_cases.py (edit there).\n"
+              "#   hydroflex run validation/dtc_table1/case_17_model_scale.yaml -o out/dtc_table1/17_model_scale")
+    with open(os.path.join(HERE, "case_17_model_scale.yaml"), "w") as f:
+        f.write(model_scale(case_text("17", *TABLE1["17"], bow, hull, "dtc_segment_masses.csv",
+                                      STEADY_PERIODS, ""), header))
     header = ("# The main demo (`make demo`): the seed's Table 1 case 17 on the DTC at full scale, shortened to\n"
               "# a 3-period ramp and 3 encounter periods: T = 15.4 s, H = 9 m, head seas, 18 kn, bow-flare\n"
               "# slamming (GWM, 41 sections), split_whipping, 14 force panels and 4 pressure gauges near the FP.\n"

@@ -84,3 +84,19 @@ with open(out, "w") as f:
         joint = f",{edges[i + 1]:.4f}" if i + 1 < SEGMENTS else ""   # the last segment ends at the bow
         f.write(f"S{i + 1},{m:.6e},{x_mid[i]:.4f},0.0,{KG:.3f},{ixx:.6e},{iyy:.6e},{izz:.6e},0.0{joint}\n")
 print("wrote", out)
+
+# The same ship at model scale 1:59.407 by Froude scaling (lengths / s, masses / s^3, inertias / s^5;
+# the density is kept at 1025 kg/m3 so that the model case is the full-scale case scaled exactly).
+s = geo.SCALE
+out = os.path.join(here, "dtc_segment_masses_model_scale.csv")
+with open(out, "w") as f:
+    f.write("# DTC model scale 1:59.407 (Froude, sea-water density kept), the ASSUMED mass model of "
+            "dtc_segment_masses.csv scaled by make_mass_model.py: kg, m, kg m2; x from the AP, z above the keel.\n")
+    f.write("segment,mass_kg,x_cog_m,y_cog_m,z_cog_m,Ixx,Iyy,Izz,Ixz,x_connection_m\n")
+    for i in range(SEGMENTS):
+        m = mass[i]
+        inertia = [m * (0.40 * BREADTH) ** 2, m * own_iyy, m * (own_iyy + BREADTH ** 2 / 12.0)]
+        joint = f",{edges[i + 1] / s:.6f}" if i + 1 < SEGMENTS else ""
+        f.write(f"S{i + 1},{m / s ** 3:.6e},{x_mid[i] / s:.6f},0.0,{KG / s:.6f},"
+                + ",".join(f"{v / s ** 5:.6e}" for v in inertia) + f",0.0{joint}\n")
+print("wrote", out)
