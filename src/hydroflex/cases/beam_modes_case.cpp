@@ -109,10 +109,7 @@ class BeamModesRun final : public PreparedRun {
           fmt::format("{}{} {:.5g} Hz", j == 0 ? "" : "; ", modes.kinds[j], hz(static_cast<Eigen::Index>(j)));
     }
     summary.notes.push_back("modes: " + list);
-    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count();
-    writer.finish(summary);
-    return summary;
+    return finish_run(writer, std::move(summary), start, false);
   }
 
  private:

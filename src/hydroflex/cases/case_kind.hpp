@@ -6,6 +6,7 @@
 /// one line to the table in case_kinds.cpp.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "hydroflex/core/run_estimate.hpp"
 #include "hydroflex/core/run_summary.hpp"
 #include "hydroflex/io/case_reader.hpp"
+#include "hydroflex/io/results_writer.hpp"
 
 namespace hydroflex::cases {
 
@@ -86,6 +88,11 @@ inline constexpr double kMaxTimeSteps = 1e9;
 /// steps unless the block's boolean `allow_many_steps` is true (read here). Problems are recorded
 /// at `time_step`. NaN inputs (already reported) are skipped.
 void check_time_steps(io::CaseNode& block, double duration, double time_step);
+
+/// The end of every kind's run: the wall time since `start` and the warning count into `summary`,
+/// the final results.nc (io::ResultsWriter::finish), and with `note_path` a last note naming it.
+core::RunSummary finish_run(io::ResultsWriter& writer, core::RunSummary summary,
+                            std::chrono::steady_clock::time_point start, bool note_path = true);
 
 /// Every case kind, in the order of the table in case_kinds.cpp.
 const std::vector<CaseKind>& case_kinds();

@@ -55,6 +55,15 @@ void check_time_steps(io::CaseNode& block, double duration, double time_step) {
   }
 }
 
+core::RunSummary finish_run(io::ResultsWriter& writer, core::RunSummary summary,
+                            std::chrono::steady_clock::time_point start, bool note_path) {
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.warnings = core::warning_count();
+  writer.finish(summary);
+  if (note_path) summary.notes.push_back("results: " + writer.path().string());
+  return summary;
+}
+
 std::unique_ptr<PreparedRun> prepare_case(io::CaseDocument& doc) {
   auto root = doc.root();
   std::vector<std::string> names;

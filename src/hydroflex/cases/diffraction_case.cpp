@@ -210,11 +210,7 @@ class DiffractionRun final : public PreparedRun {
                                           first_heave / static_heave));
     }
     if (done > 0) summary.notes.push_back(fmt::format("resumed: {} frequencies were in results.nc", done));
-    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count();
-    writer.finish(summary);
-    summary.notes.push_back("results: " + writer.path().string());
-    return summary;
+    return finish_run(writer, std::move(summary), start);
   }
 
  private:

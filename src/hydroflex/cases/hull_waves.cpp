@@ -37,6 +37,50 @@
 
 namespace hydroflex::cases {
 
+/// At forward speed with τ = U|ω_e|/g < ¼ waves also travel ahead of the ship: a free surface that
+/// ends less than one such wavelength (2πg/ω_e², the longest of them) ahead of the bow reflects
+/// them back onto the hull. Throws core::InputError on free_surface.upstream_lengths.
+void check_upstream_extent(const HullRadiationSetup& setup, const std::vector<double>& omega, double heading,
+                           double gravity) {
+  const double speed = setup.speed;
+  if (!(speed > 0.0)) return;
+  double bow = -1e300, edge = -1e300;
+  for (const auto& p : setup.body) bow = std::max(bow, p.centroid.x());
+  for (const auto& p : setup.free_surface) edge = std::max(edge, p.centroid.x());
+  const double upstream = edge - bow, length = setup.waterline_length;
+  for (const double w : omega) {
+    const double we = std::abs(w - w * w / gravity * speed * std::cos(heading));
+    // |ω_e| < 0.05 ω is refused on its own (WaveRunOptions::validate).
+    if (!(we >= 0.05 * w) || speed * we / gravity >= 0.25) continue;
+    const double wavelength = 2.0 * core::kPi * gravity / (we * we);
+    if (upstream < wavelength) {
+      throw core::InputError(
+          "", 0, "free_surface.upstream_lengths",
+          fmt::format(
+              "at U = {:.4g} m/s the wave of omega = {:.4g} rad/s (tau = {:.3g} < 1/4) radiates waves up "
+              "to {:.4g} m long ahead of the ship, but the free surface reaches only {:.4g} m upstream: "
+              "expected at least {:.3g} ship lengths",
+              speed, w, speed * we / gravity, wavelength, upstream, wavelength / length));
+    }
+  }
+}
+
+void warn_long_waves(const PlacedHullFlow& flow, const HullRankineInput& input,
+                     const std::vector<double>& omega, const char* kind) {
+  const double omega_min = *std::min_element(omega.begin(), omega.end());
+  const double longest = 2.0 * core::kPi * input.water.gravity / (omega_min * omega_min);
+  const double beach = input.settings.free_surface.damping_lengths * flow.setup.waterline_length;
+  if (longest > 1.5 * beach) {
+    core::warn(
+        "{}: the longest wave (omega = {:.4g} rad/s, wavelength {:.4g} m) exceeds 1.5 x the damping zone "
+        "width "
+        "{:.4g} m: expect reflections at the lowest frequencies (enlarge free_surface.damping_lengths and "
+        "the "
+        "extents)",
+        kind, omega_min, longest, beach);
+  }
+}
+
 namespace {
 
 using core::Vec3;
@@ -100,34 +144,6 @@ std::vector<FrequencyAxis> hull_axes(double length, double gravity, double speed
            }}};
 }
 
-/// At forward speed with τ = U|ω_e|/g < ¼ waves also travel ahead of the ship: a free surface that
-/// ends less than one such wavelength (2πg/ω_e², the longest of them) ahead of the bow reflects
-/// them back onto the hull. Throws core::InputError on free_surface.upstream_lengths.
-void check_upstream_extent(const HullRadiationSetup& setup, const std::vector<double>& omega, double heading,
-                           double gravity) {
-  const double speed = setup.speed;
-  if (!(speed > 0.0)) return;
-  double bow = -1e300, edge = -1e300;
-  for (const auto& p : setup.body) bow = std::max(bow, p.centroid.x());
-  for (const auto& p : setup.free_surface) edge = std::max(edge, p.centroid.x());
-  const double upstream = edge - bow, length = setup.waterline_length;
-  for (const double w : omega) {
-    const double we = std::abs(w - w * w / gravity * speed * std::cos(heading));
-    // |ω_e| < 0.05 ω is refused on its own (WaveRunOptions::validate).
-    if (!(we >= 0.05 * w) || speed * we / gravity >= 0.25) continue;
-    const double wavelength = 2.0 * core::kPi * gravity / (we * we);
-    if (upstream < wavelength) {
-      throw core::InputError(
-          "", 0, "free_surface.upstream_lengths",
-          fmt::format(
-              "at U = {:.4g} m/s the wave of omega = {:.4g} rad/s (tau = {:.3g} < 1/4) radiates waves up "
-              "to {:.4g} m long ahead of the ship, but the free surface reaches only {:.4g} m upstream: "
-              "expected at least {:.3g} ship lengths",
-              speed, w, speed * we / gravity, wavelength, upstream, wavelength / length));
-    }
-  }
-}
-
 /// Settings a hull wave run shares (free surface from the ship path, waves).
 rankine::WaveRunOptions hull_wave_options(const PlacedHullFlow& flow, const HullWavesInput& waves,
                                           double gravity) {
@@ -141,22 +157,6 @@ rankine::WaveRunOptions hull_wave_options(const PlacedHullFlow& flow, const Hull
   o.basis_flow = flow.basis_flow;
   check_upstream_extent(flow.setup, o.frequencies, o.heading, gravity);
   return o;
-}
-
-void warn_long_waves(const PlacedHullFlow& flow, const HullRankineInput& input,
-                     const std::vector<double>& omega, const char* kind) {
-  const double omega_min = *std::min_element(omega.begin(), omega.end());
-  const double longest = 2.0 * core::kPi * input.water.gravity / (omega_min * omega_min);
-  const double beach = input.settings.free_surface.damping_lengths * flow.setup.waterline_length;
-  if (longest > 1.5 * beach) {
-    core::warn(
-        "{}: the longest wave (omega = {:.4g} rad/s, wavelength {:.4g} m) exceeds 1.5 x the damping zone "
-        "width "
-        "{:.4g} m: expect reflections at the lowest frequencies (enlarge free_surface.damping_lengths and "
-        "the "
-        "extents)",
-        kind, omega_min, longest, beach);
-  }
 }
 
 /// `hydroflex check` of a hull wave run: the grid's panels and its stability estimate (at speed:
@@ -293,11 +293,7 @@ class HullDiffractionRun final : public PreparedRun {
                     options.time_step, result.stable_time_step, flow.setup.estimated_stable_time_step));
     if (resumed > 0)
       summary.notes.push_back(fmt::format("resumed: {} frequencies were in results.nc", resumed));
-    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count();
-    writer.finish(summary);
-    summary.notes.push_back("results: " + writer.path().string());
-    return summary;
+    return finish_run(writer, std::move(summary), start);
   }
 
   [[nodiscard]] bool can_resume() const override { return true; }
@@ -742,11 +738,7 @@ class HullMotionsRun final : public PreparedRun {
                                        rankine::dof_name(result.dofs[d])));
       }
     }
-    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count();
-    writer.finish(summary);
-    summary.notes.push_back("results: " + writer.path().string());
-    return summary;
+    return finish_run(writer, std::move(summary), start);
   }
 
   [[nodiscard]] bool can_resume() const override { return true; }

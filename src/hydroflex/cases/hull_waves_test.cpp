@@ -328,17 +328,17 @@ TEST(HullWaves, CheckReportsTheMemoryOfTheFlowOperators) {
   EXPECT_TRUE(memory);
 }
 
-// Forward speed, bad input: `speed` and `froude_number` together, radiation at speed (not built),
-// a following sea that the ship rides with (ω_e ≈ 0: nothing periodic to fit), and a free surface
-// too short upstream for the waves that run ahead of a slow ship.
+// Forward speed, bad input: `speed` and `froude_number` together, a forced oscillation of radiation
+// at speed without a fit window, a following sea that the ship rides with (ω_e ≈ 0: nothing periodic to fit),
+// and a free surface too short upstream for the waves that run ahead of a slow ship.
 TEST(HullWaves, BadForwardSpeedInputNamesTheKey) {
   EXPECT_NE(problems_of(wigley_motions_case("speed: 0.5\nfroude_number: 0.2\n")).find("froude_number"),
             std::string::npos);
   std::string radiation = wigley_motions_case("");
   radiation.replace(radiation.find("case: motions"), 13, "case: radiation");
   radiation.erase(radiation.find("waves:"));
-  radiation += "froude_number: 0.2\n";
-  EXPECT_NE(problems_of(radiation).find("froude_number"), std::string::npos);
+  radiation += "froude_number: 0.2\nforced_oscillation: {fit_periods: 0}\n";
+  EXPECT_NE(problems_of(radiation).find("forced_oscillation.fit_periods"), std::string::npos);
   // λ/L = 1.25 in following seas: the phase speed √(gλ/2π) = √(1.25/2π)·√(gL) = 0.446 √(gL) equals
   // U at Fn 0.446, so ω_e ≈ 0.
   std::string riding = wigley_motions_case("froude_number: 0.446\n");
@@ -457,6 +457,43 @@ TEST(HullWaves, ForcedOscillationAgreesWithTheImpulseResponseAtZeroSpeed) {
       EXPECT_NEAR(b_forced / b_impulse, 1.0, 0.06);
     }
   }
+}
+
+// `case: radiation` of a hull at forward speed goes through the forced oscillation (issue 10): the
+// case writes, per oscillation frequency, exactly the coefficients of compute_forced_radiation on the
+// same flow (the wiring, bitwise), with the encounter frequency, kL and the local flow's b0 and c0;
+// the impulse-response path is not used at speed.
+TEST(HullWaves, RadiationAtForwardSpeedIsTheForcedOscillationOfTheCaseKind) {
+  std::string text = wigley_motions_case(
+      "froude_number: 0.2\nfrequencies: [7.5]\nforced_oscillation: {amplitude: 0.001, ramp_periods: 3, "
+      "fit_periods: 4}\n");
+  text.replace(text.find("case: motions"), 13, "case: radiation");
+  text.erase(text.find("waves:"), text.find("\n", text.find("waves:")) - text.find("waves:") + 1);
+  auto doc = io::CaseDocument::parse(text, "hull_radiation_speed.yaml", HYDROFLEX_TEST_BINARY_DIR);
+  auto run = prepare_case(doc);
+  ASSERT_TRUE(run);
+  const auto out = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / "hull_radiation_speed";
+  std::filesystem::remove_all(out);
+  (void)run->run(RunContext{out, 0, core::Verbosity::quiet, "hull_radiation_speed.yaml"});
+  io::ResultsFile file(out / "results.nc");
+  const auto added_mass = file.values("added_mass"), damping = file.values("radiation_damping");
+  ASSERT_EQ(added_mass.size(), 4U);
+  ASSERT_EQ(damping.size(), 4U);
+  EXPECT_DOUBLE_EQ(file.values("encounter_frequency").at(0), 7.5);
+  const auto flow = wigley_flow(0.2);
+  const auto reference = rankine::compute_forced_radiation(flow.setup.body, flow.setup.free_surface,
+                                                           forced_options(flow, {7.5}));
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    for (Eigen::Index j = 0; j < 2; ++j) {
+      const auto k = static_cast<std::size_t>(2 * i + j);
+      EXPECT_EQ(added_mass[k], reference.added_mass[0](i, j)) << i << j;
+      EXPECT_EQ(damping[k], reference.damping[0](i, j)) << i << j;
+    }
+  }
+  const auto b0 = file.values("local_damping");
+  ASSERT_EQ(b0.size(), 4U);
+  EXPECT_EQ(b0[0], reference.local_damping(0, 0));
+  EXPECT_NE(b0[1], 0.0);  // the heave–pitch speed coupling of the local flow
 }
 
 }  // namespace

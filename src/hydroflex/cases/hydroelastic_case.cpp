@@ -88,6 +88,18 @@ struct FrameShift {
 
 FrameShift frame_shift(const PlacedHullFlow& flow, const std::string& case_file, int line) {
   const auto& f = flow.floating;
+  // The beam, the cuts, the slamming range and the sensors are in the hull file frame, in metres: a
+  // scaled hull file would need every one of them scaled (and the masses and stiffnesses of another
+  // scale); refused by name rather than as a "rotation".
+  if (f.hull.transform.scale != 1.0 || f.hull.transform.flip_x)
+    throw core::InputError(
+        case_file, 0, f.hull.transform.scale != 1.0 ? "hull.scale" : "hull.flip_x",
+        fmt::format(
+            "expected a hull file in metres with the bow at +x for `case: hydroelastic` (its beam, cuts, "
+            "slamming range and sensors are positions in the hull file frame), found {}: write a "
+            "transformed copy of the hull file first (e.g. validation/dtc_table1/make_full_scale_hull.py)",
+            f.hull.transform.scale != 1.0 ? fmt::format("scale {:.6g}", f.hull.transform.scale)
+                                          : std::string("flip_x")));
   const auto earth = [&](const Vec3& p) {
     return f.placement.transform().apply(f.hull.transform.to_body_frame(p));
   };
@@ -681,11 +693,7 @@ class HydroelasticRun final : public PreparedRun {
     if (input_.nonlinear.active()) summary.notes.push_back(nonlinear_line(flow));
     summary.notes.push_back(fmt::format("time step {:.4g} s, {} steps; flow setup {:.2f} s",
                                         options.time_step, steps, ship->flow().setup_seconds()));
-    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count();
-    writer.finish(summary);
-    summary.notes.push_back("results: " + writer.path().string());
-    return summary;
+    return finish_run(writer, std::move(summary), start);
   }
 
   void check_inputs() const override {

@@ -89,8 +89,8 @@ void write_rankine_panels(const fs::path& path, const std::vector<rankine::Panel
   write_vtu(path, points, cells, io::VtkCellKind::polygon, extra);
 }
 
-/// `hydroflex mesh` of a Rankine case kind (radiation, diffraction, motions): the case read with the
-/// kind's own keys and defaults, and exactly the panels its run uses.
+/// `hydroflex mesh` of a Rankine case kind (radiation, diffraction, motions, hydroelastic): the case
+/// read with the kind's own keys and defaults, and exactly the panels its run uses.
 core::RunSummary export_rankine_meshes(io::CaseDocument& doc, io::CaseNode root, const std::string& kind,
                                        const fs::path& out_dir) {
   const auto started = std::chrono::steady_clock::now();
@@ -144,7 +144,8 @@ core::RunSummary export_meshes(io::CaseDocument& doc, const fs::path& out_dir) {
   auto root = doc.root();
   if (root.has("case")) {
     const std::string kind = root.text("case", "");
-    if (kind == "radiation" || kind == "diffraction" || kind == "motions")
+    if (kind == "radiation" || kind == "diffraction" || kind == "motions" ||
+        (kind == "hydroelastic" && root.has("hull")))
       return export_rankine_meshes(doc, root, kind, out_dir);
   }
   const geometry::HullInput hull_input = read_hull_block(root.required_section("hull"));

@@ -371,11 +371,7 @@ class MotionsRun final : public PreparedRun {
         }
       }
     }
-    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count();
-    writer.finish(summary);
-    summary.notes.push_back("results: " + writer.path().string());
-    return summary;
+    return finish_run(writer, std::move(summary), start);
   }
 
  private:

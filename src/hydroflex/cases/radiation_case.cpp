@@ -266,10 +266,7 @@ class RadiationRun final : public PreparedRun {
     }
     if (resumed > 0)
       summary.notes.push_back(fmt::format("resumed: {} impulse responses were in results.nc", resumed));
-    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count();
-    writer.finish(summary);
-    summary.notes.push_back("results: " + writer.path().string());
+    summary = finish_run(writer, std::move(summary), start);
     if (snapshots) {
       summary.notes.push_back(fmt::format("free-surface snapshots: {} ({} times, every {:.4g} s)",
                                           snapshots->path().string(), snapshots->size(),

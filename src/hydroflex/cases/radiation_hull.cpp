@@ -9,10 +9,13 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "hydroflex/cases/diffraction_case.hpp"
 #include "hydroflex/cases/hull_block.hpp"
 #include "hydroflex/cases/radiation_case.hpp"
 #include "hydroflex/cases/rankine_case_input.hpp"
@@ -20,6 +23,7 @@
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/io/results_writer.hpp"
 #include "hydroflex/rankine/flow_estimate.hpp"
+#include "hydroflex/rankine/motion_solver.hpp"
 
 // ---------------------------------------------------------------------------------------------
 // `case: radiation` with a `hull:` block.
@@ -28,14 +32,31 @@ namespace hydroflex::cases {
 
 namespace {
 
+/// `forced_oscillation:` {amplitude, ramp_periods, fit_periods}: radiation by forced harmonic
+/// oscillation (rankine::compute_forced_radiation), the method at forward speed.
+struct ForcedOscillationInput {
+  double amplitude = 0.01;  ///< m or rad (the flow is linear: A and B do not depend on it)
+  double ramp_periods = 3.0;
+  double fit_periods = 4.0;
+};
+
 struct HullRadiationInput {
   HullRankineInput rankine;
   std::vector<rankine::RigidDof> dofs;
-  std::vector<double> frequencies;  // rad/s; empty: kL = 2 … 30
+  std::vector<double> frequencies;               // rad/s; empty: kL = 2 … 30
+  std::optional<ForcedOscillationInput> forced;  // at forward speed always
   std::string case_file;
   std::string case_text;
   std::optional<std::string> reference;  // `reference:` table for hydroflex plot
 };
+
+/// The frequencies of a hull radiation run: the given ones, or kL = 2 … 30 (29 values).
+std::vector<double> radiation_frequencies(const std::vector<double>& given, double length, double gravity) {
+  if (!given.empty()) return given;
+  std::vector<double> omega;
+  for (int i = 0; i < 29; ++i) omega.push_back(std::sqrt((2.0 + i) * gravity / length));
+  return omega;
+}
 
 class HullRadiationRun final : public PreparedRun {
  public:
@@ -56,22 +77,8 @@ class HullRadiationRun final : public PreparedRun {
     auto& options = setup.options;
     options.dofs = input_.dofs;
     const double length = setup.waterline_length;
-    if (input_.frequencies.empty()) {
-      for (int i = 0; i < 29; ++i)
-        options.frequencies.push_back(std::sqrt((2.0 + i) * water.gravity / length));
-    } else {
-      options.frequencies = input_.frequencies;
-    }
-    const double omega_min = *std::min_element(options.frequencies.begin(), options.frequencies.end());
-    const double longest = 2.0 * core::kPi * water.gravity / (omega_min * omega_min);
-    const double beach = input_.rankine.settings.free_surface.damping_lengths * length;
-    if (longest > 1.5 * beach) {
-      core::warn(
-          "radiation: the longest wave (omega = {:.4g} rad/s, wavelength {:.4g} m) exceeds 1.5 x the damping "
-          "zone width {:.4g} m: expect reflections at the lowest frequencies (enlarge "
-          "free_surface.damping_lengths and the extents)",
-          omega_min, longest, beach);
-    }
+    options.frequencies = radiation_frequencies(input_.frequencies, length, water.gravity);
+    warn_long_waves(hull_flow, input_.rankine, options.frequencies, "radiation");
     warn_unresolved_waves(input_.rankine, length, options.frequencies, "radiation");
     spdlog::info(
         "radiation: hull {}, L = {:.4g} m, {} body + {} free-surface panels (half), dt = {:.4g} s, {:.4g} s",
@@ -127,11 +134,7 @@ class HullRadiationRun final : public PreparedRun {
     }
     if (resumed > 0)
       summary.notes.push_back(fmt::format("resumed: {} impulse responses were in results.nc", resumed));
-    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count();
-    writer.finish(summary);
-    summary.notes.push_back("results: " + writer.path().string());
-    return summary;
+    return finish_run(writer, std::move(summary), start);
   }
 
   [[nodiscard]] bool can_resume() const override { return true; }
@@ -161,6 +164,161 @@ class HullRadiationRun final : public PreparedRun {
   }
 
  private:
+  HullRadiationInput input_;
+};
+
+/// `case: radiation` of a hull by forced harmonic oscillation (rankine::compute_forced_radiation,
+/// docs/user/radiation.md "Forward speed"): at forward speed, or at zero speed with
+/// `forced_oscillation:`. Each oscillation frequency (= encounter frequency) is one `omega` record
+/// as soon as every dof has oscillated at it (FrequencyRecords; `run --resume` skips the
+/// frequencies in results.nc): added_mass, radiation_damping(omega, dof_i, dof_j) with kL and
+/// encounter_frequency; after the run added_mass_inf (a0), local_damping (b0) and local_restoring
+/// (c0) of the local flow, and the hull scalars.
+class HullForcedRadiationRun final : public PreparedRun {
+ public:
+  explicit HullForcedRadiationRun(HullRadiationInput input) : input_(std::move(input)) {}
+
+  core::RunSummary run(const RunContext& context) override {
+    const auto start = std::chrono::steady_clock::now();
+    io::ResultsWriter writer(
+        context.output_directory,
+        {"radiation", input_.case_file, input_.case_text,
+         "radiation: added mass and damping of a hull by forced oscillation", input_files()},
+        {.resume = context.resume});
+    if (input_.reference) writer.add_attribute("reference_file", *input_.reference);
+    const PlacedHullFlow flow = place_hull_flow(input_.rankine);
+    const double gravity = input_.rankine.water.gravity;
+    const double length = flow.setup.waterline_length;
+    const rankine::ForcedRadiationOptions options = forced_options(flow);
+    warn_long_waves(flow, input_.rankine, options.frequencies, "radiation");
+    warn_unresolved_waves(input_.rankine, length, options.frequencies, "radiation");
+    spdlog::info(
+        "radiation: hull {}, L = {:.4g} m, {} body + {} free-surface panels (half), dt = {:.4g} s, forced "
+        "oscillation at U = {:.4g} m/s",
+        flow.floating.hull.mesh.name(), length, flow.setup.body.size(), flow.setup.free_surface.size(),
+        options.time_step, flow.setup.speed);
+    if (input_.frequencies.empty()) {
+      const std::string text = io::with_resolved_values(
+          input_.case_text, {{"frequencies", fmt::format("[{}]", fmt::join(options.frequencies, ", "))}});
+      writer.set_case_text(text);
+      std::ofstream(context.output_directory / "case.resolved.yaml") << text;
+    }
+    const auto nd = input_.dofs.size();
+    std::vector<std::string> names;
+    for (const auto dof : input_.dofs) names.emplace_back(rankine::dof_name(dof));
+    writer.add_dimension("dof_i", nd);
+    writer.add_dimension("dof_j", nd);
+    writer.add_labels("dof_i", names);
+    writer.add_labels("dof_j", names);
+    FrequencyRecords records(
+        writer, {{"kL", "1", "deep-water wavenumber of the oscillation frequency times waterline length",
+                  [length, gravity](double omega) { return omega * omega / gravity * length; }},
+                 {"encounter_frequency", "rad s-1",
+                  "oscillation frequency (the encounter frequency of the tank test)",
+                  [](double omega) { return omega; }}});
+    const auto added_mass_id =
+        writer.add_time_series({"added_mass",
+                                {"omega", "dof_i", "dof_j"},
+                                "kg",
+                                "added mass A_ij(omega) (SI: kg, kg m, kg m2; i force, j motion)"});
+    const auto damping_id =
+        writer.add_time_series({"radiation_damping",
+                                {"omega", "dof_i", "dof_j"},
+                                "kg s-1",
+                                "radiation damping B_ij(omega) (SI: kg/s, kg m/s, kg m2/s)"});
+    write_hull_scalars(writer, flow, {});
+    rankine::ForcedRadiationOptions run_options = options;
+    const std::size_t resumed = records.resume(context.resume, run_options.frequencies);
+    run_options.on_frequency_done = [&](Eigen::Index w, const rankine::ForcedRadiationResult& so_far) {
+      if (!records.begin(so_far.frequencies[w])) return;
+      const auto matrix = [nd](const core::MatrixX& m) {
+        std::vector<double> v(nd * nd);
+        for (std::size_t i = 0; i < nd; ++i)
+          for (std::size_t j = 0; j < nd; ++j)
+            v[i * nd + j] = m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+        return v;
+      };
+      writer.set(added_mass_id, matrix(so_far.added_mass[static_cast<std::size_t>(w)]));
+      writer.set(damping_id, matrix(so_far.damping[static_cast<std::size_t>(w)]));
+      records.end();
+    };
+    std::unique_ptr<core::ProgressReporter> progress;
+    run_options.on_step = progress_callback(progress, "radiation");
+    rankine::ForcedRadiationResult result;
+    try {
+      result = rankine::compute_forced_radiation(flow.setup.body, flow.setup.free_surface, run_options);
+    } catch (const core::InputError& e) {
+      throw_on_case_keys(e, input_.case_file);
+    }
+    if (progress) progress->finish();
+    const auto write_matrix = [&](const char* name, const char* units, const char* long_name,
+                                  const core::MatrixX& m) {
+      std::vector<double> v;
+      for (Eigen::Index i = 0; i < m.rows(); ++i)
+        for (Eigen::Index j = 0; j < m.cols(); ++j) v.push_back(m(i, j));
+      writer.add_variable({name, {"dof_i", "dof_j"}, units, long_name}, v);
+    };
+    write_matrix("added_mass_inf", "kg", "infinite-frequency added mass a0 (local problem)",
+                 result.added_mass_infinite);
+    write_matrix("local_damping", "kg s-1", "b0: the local flow's velocity-proportional force at speed",
+                 result.local_damping);
+    write_matrix("local_restoring", "kg s-2", "c0: the local flow's displacement-proportional force at speed",
+                 result.local_restoring);
+    core::RunSummary summary;
+    summary.case_kind = "radiation";
+    summary.steps = static_cast<std::size_t>(result.steps);
+    summary.notes.push_back(fmt::format(
+        "hull {}: L = {:.4g} m, displacement {:.6g} kg, U = {:.4g} m/s (Fn = {:.3g}); forced oscillation of "
+        "amplitude {:.4g} (m or rad), {:.3g} ramp + {:.3g} fit periods; rotations about x = {:.4g} m (earth "
+        "frame) on the waterplane",
+        flow.floating.hull.mesh.name(), length, flow.floating.hydrostatics.displacement_mass,
+        flow.setup.speed, flow.setup.speed / std::sqrt(gravity * length), options.motion_amplitude,
+        options.ramp_periods, options.fit_periods, flow.reference_x));
+    if (resumed > 0)
+      summary.notes.push_back(fmt::format("resumed: {} frequencies were in results.nc", resumed));
+    return finish_run(writer, std::move(summary), start);
+  }
+
+  [[nodiscard]] bool can_resume() const override { return true; }
+
+  void check_inputs() const override {
+    (void)float_hull(input_.rankine.hull, input_.rankine.condition, input_.rankine.water);
+  }
+
+  /// Every dof of a group oscillates at every frequency for the ramp and fit periods.
+  [[nodiscard]] std::optional<core::RunEstimate> estimate() const override {
+    const PlacedHullFlow flow = place_hull_flow(input_.rankine, false);
+    const rankine::ForcedRadiationOptions options = forced_options(flow);
+    rankine::FlowRunShape shape;
+    shape.body_unknowns = flow.setup.body.size();
+    shape.free_surface_unknowns = flow.setup.free_surface.size();
+    shape.groups = rankine::group_dofs_by_parity(input_.dofs, false).size();
+    for (const double omega : options.frequencies)
+      shape.steps += static_cast<double>(input_.dofs.size()) * (options.ramp_periods + options.fit_periods) *
+                     2.0 * core::kPi / omega / options.time_step;
+    core::RunEstimate e;
+    rankine::add_flow_estimate(e, shape, "forced oscillations");
+    return e;
+  }
+
+ private:
+  /// The run's options from the placed flow (basis flow at speed) and the input; checks the
+  /// free-surface extent upstream for the oscillation frequencies.
+  [[nodiscard]] rankine::ForcedRadiationOptions forced_options(const PlacedHullFlow& flow) const {
+    rankine::ForcedRadiationOptions o;
+    static_cast<rankine::WaveRunOptions&>(o) = rankine::wave_run_options_from(flow.setup.options);
+    o.basis_flow = flow.basis_flow;
+    o.dofs = input_.dofs;
+    const double gravity = input_.rankine.water.gravity;
+    o.frequencies = radiation_frequencies(input_.frequencies, flow.setup.waterline_length, gravity);
+    const ForcedOscillationInput& f = *input_.forced;
+    o.motion_amplitude = f.amplitude;
+    o.ramp_periods = f.ramp_periods;
+    o.fit_periods = f.fit_periods;
+    check_upstream_extent(flow.setup, o.frequencies, 0.5 * core::kPi, gravity);
+    return o;
+  }
+
   HullRadiationInput input_;
 };
 
@@ -209,6 +367,7 @@ HullRankineInput read_hull_rankine_input(io::CaseDocument& doc, io::CaseNode& ro
   f.stretching = fs.number("stretching", 1.1, io::NumberRange::open(1.0, 2.0));
   s.beach_strength =
       fs.number("beach_strength", defaults.beach_strength, io::NumberRange::non_negative(), "x sqrt(g/L)");
+  s.filter_period = fs.number("filter_period", 0.0, io::NumberRange::non_negative(), "s");
   fs.finish();
   auto time = root.section("time");
   s.time_step = time.number("time_step", 0.0, io::NumberRange::non_negative(), "s");
@@ -262,14 +421,21 @@ std::unique_ptr<PreparedRun> prepare_hull_radiation(io::CaseDocument& doc, io::C
   in.dofs =
       read_rankine_dofs(root, {rankine::RigidDof::surge, rankine::RigidDof::heave, rankine::RigidDof::pitch});
   in.frequencies = root.number_list("frequencies", io::NumberRange::positive(), 1);
-  if (in.rankine.settings.speed > 0.0 || in.rankine.settings.froude_number > 0.0) {
-    root.problem(
-        in.rankine.settings.speed > 0.0 ? "speed" : "froude_number",
-        "radiation at forward speed is not built yet: run `case: motions` (free motions at speed) or "
-        "`case: diffraction`, or set the speed to 0");
+  // At forward speed the impulse response does not apply (the memory of the moving free surface is
+  // not a function of t alone for both signs of ω): radiation by forced oscillation, as in a tank.
+  const bool at_speed = in.rankine.settings.speed > 0.0 || in.rankine.settings.froude_number > 0.0;
+  if (at_speed || root.has("forced_oscillation")) {
+    auto block = root.section("forced_oscillation");
+    ForcedOscillationInput f;
+    f.amplitude = block.number("amplitude", 0.01, io::NumberRange::positive(), "m or rad");
+    f.ramp_periods = block.number("ramp_periods", 3.0, io::NumberRange::non_negative());
+    f.fit_periods = block.number("fit_periods", 4.0, io::NumberRange::positive());
+    block.finish();
+    in.forced = f;
   }
   if (!doc.ok()) return nullptr;
   in.case_text = doc.resolved_text();  // after every key is read: the resolved case, defaults included
+  if (in.forced) return std::make_unique<HullForcedRadiationRun>(std::move(in));
   return std::make_unique<HullRadiationRun>(std::move(in));
 }
 

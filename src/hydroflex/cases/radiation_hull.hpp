@@ -55,6 +55,19 @@ struct PlacedHullFlow {
 /// `with_basis_flow` false: no basis flow even at speed (`hydroflex check`: grid and speed only).
 [[nodiscard]] PlacedHullFlow place_hull_flow(const HullRankineInput& input, bool with_basis_flow = true);
 
+/// At forward speed with τ = U|ω_e|/g < ¼ waves also travel ahead of the ship: a free surface that
+/// ends less than one such wavelength (2πg/ω_e², the longest of them) ahead of the bow reflects
+/// them back onto the hull. Throws core::InputError on free_surface.upstream_lengths. `omega`: wave
+/// frequencies of heading `heading` (rad); a radiation run passes its oscillation frequencies with
+/// heading π/2 (ω_e = ω).
+void check_upstream_extent(const HullRadiationSetup& setup, const std::vector<double>& omega, double heading,
+                           double gravity);
+
+/// Warns when the longest wave of the run (deep water, at the lowest of `omega`) exceeds 1.5 times
+/// the damping zone: expect reflections at the lowest frequencies.
+void warn_long_waves(const PlacedHullFlow& flow, const HullRankineInput& input,
+                     const std::vector<double>& omega, const char* kind);
+
 /// Warns when waves of the run are shorter than 15 free-surface panels along x near the hull
 /// (h = L / free_surface.panels_per_length): the DTC mesh study (docs/validation.md) puts the error
 /// of the exciting forces above about 5 % there. Names the shortest resolved wave.

@@ -326,10 +326,7 @@ class WaterEntryRun final : public PreparedRun {
     }
     if (resume_from) summary.notes.push_back(fmt::format("resumed after step {}", resume_from->step));
     for (const auto& s : input_.substitutions) summary.notes.push_back("contour: " + s);
-    summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    summary.warnings = core::warning_count();
-    writer.finish(summary);
-    return summary;
+    return finish_run(writer, std::move(summary), start, false);
   }
 
  private:

@@ -491,7 +491,18 @@ ForcedRadiationResult compute_forced_radiation(const std::vector<Panel>& body_pa
   result.added_mass_infinite = result.local_damping = result.local_restoring = MatrixX::Zero(nd, nd);
   const double dt = options.time_step;
   const double a = options.motion_amplitude;
-  for (const auto& group : group_dofs_by_parity(options.dofs, options.fore_aft_symmetric)) {
+  const auto groups = group_dofs_by_parity(options.dofs, options.fore_aft_symmetric);
+  const auto run_steps = [&](double omega) {
+    const double period = 2.0 * kPi / omega;
+    const auto fit_first = std::llround(options.ramp_periods * period / dt);
+    return std::pair<long long, long long>{fit_first,
+                                           fit_first + std::llround(options.fit_periods * period / dt)};
+  };
+  long long total_steps = 0;  // progress: every dof of every group at every frequency
+  for (const auto& group : groups)
+    for (const double omega : omegas)
+      total_steps += static_cast<long long>(group.members.size()) * run_steps(omega).second;
+  for (const auto& group : groups) {
     std::vector<RigidDof> dofs;
     for (const auto d : group.members) dofs.push_back(options.dofs[static_cast<std::size_t>(d)]);
     const auto ng = static_cast<Eigen::Index>(dofs.size());
@@ -507,10 +518,9 @@ ForcedRadiationResult compute_forced_radiation(const std::vector<Panel>& body_pa
     }
     for (Eigen::Index w = 0; w < nw; ++w) {
       const double omega = omegas[static_cast<std::size_t>(w)];
-      const double period = 2.0 * kPi / omega;
-      const double ramp_time = options.ramp_periods * period;
-      const auto fit_first = static_cast<Eigen::Index>(std::llround(ramp_time / dt));
-      const long long steps = fit_first + std::llround(options.fit_periods * period / dt);
+      const double ramp_time = options.ramp_periods * 2.0 * kPi / omega;
+      const auto fit_first = static_cast<Eigen::Index>(run_steps(omega).first);
+      const long long steps = run_steps(omega).second;
       for (Eigen::Index k = 0; k < ng; ++k) {
         // q_k = a R sin ωt and its derivatives (R, Ṙ, R̈ of the half-cosine ramp).
         const auto motion = [&](double t) {
@@ -544,6 +554,7 @@ ForcedRadiationResult compute_forced_radiation(const std::vector<Panel>& body_pa
           flow.commit(flow.compute(v_half, q_half));
           if (!force.col(n).allFinite())
             throw core::NumericalError(fmt::format("radiation: force is not finite at t = {:.4g} s", t));
+          if (options.on_step) options.on_step(result.steps + n + 1, total_steps);
         }
         result.steps += steps;
         // q̂ = −i a (q = a sin ωt = Re[−i a e^{iωt}]).
@@ -558,6 +569,7 @@ ForcedRadiationResult compute_forced_radiation(const std::vector<Panel>& body_pa
           result.damping[static_cast<std::size_t>(w)](i, j) = -ratio.imag() / omega;
         }
       }
+      if (options.on_frequency_done && &group == &groups.back()) options.on_frequency_done(w, result);
     }
   }
   return result;

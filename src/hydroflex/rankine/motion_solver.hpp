@@ -146,9 +146,14 @@ struct MotionResult {
 ///   A_jk(ω) = Re(F̂_j/q̂_k)/ω²,   B_jk(ω) = −Im(F̂_j/q̂_k)/ω
 /// (the q-proportional speed force c0 is part of A, as in a tank). `frequencies` are the oscillation
 /// (encounter) frequencies; no incident wave.
+struct ForcedRadiationResult;
+
 struct ForcedRadiationOptions : WaveRunOptions {
   std::vector<RigidDof> dofs{RigidDof::heave, RigidDof::pitch};
   double motion_amplitude = 0.01;  ///< a, m or rad
+  /// Incremental results (optional): called once per frequency, in order, as soon as every dof has
+  /// oscillated at it (during the last parity group), with the result so far.
+  std::function<void(Eigen::Index frequency, const ForcedRadiationResult& so_far)> on_frequency_done;
 };
 
 struct ForcedRadiationResult {

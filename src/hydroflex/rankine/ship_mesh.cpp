@@ -118,6 +118,8 @@ ShipMesh ship_mesh(const geometry::HullMesh& placed_hull, const ShipMeshSettings
   const double nu_max = settings.beach_strength / time_scale;
   for (std::size_t i = 0; i < fs_faces.size(); ++i)
     o.beach_damping[static_cast<Eigen::Index>(i)] = nu_max * grid.damping[fs_faces[i]];
+  if (settings.filter_period > 0.0)
+    o.filter_interval = static_cast<int>(std::max(1.0, std::round(settings.filter_period / o.time_step)));
   o.filter_rings = 0;  // one polar grid: not here; the patches are filtered one by one instead
   // Each free-surface patch is a structured block (panel (i, j) = first + i·num_v + j); a patch
   // whose faces were not all kept (degenerate faces dropped) is left unfiltered.

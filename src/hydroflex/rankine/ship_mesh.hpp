@@ -23,6 +23,9 @@ struct ShipMeshSettings {
   double beach_strength = 2.0;  ///< ν_max × √(L/g) at the outer boundary (ramped in by the zone profile)
   double time_step = 0.0;       ///< s; 0: 0.8 × the free-surface stability estimate, at most 0.04 √(L/g)
   double duration = 0.0;        ///< s; 0: 40 √(L/g)
+  /// Time between two passes of the free-surface low-pass filter, s; 0: every 20 time steps. A
+  /// period in seconds keeps the filter's dissipation per unit time when the time step changes.
+  double filter_period = 0.0;
   /// Forward speed: `speed` (m/s) or, when ≥ 0, `froude_number` U/√(gL) with L the waterline length
   /// of the mean wetted hull (one of them; both 0 at zero speed).
   double speed = 0.0;

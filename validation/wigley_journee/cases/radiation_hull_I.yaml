@@ -1,6 +1,3 @@
-# SKELETON — needs the forward-speed work of issue 10 (keys `froude_number`/`speed`, `basis_flow`
-# are not read by hydroflex before it lands; today the run rejects them).
-#
 # Forced heave and pitch of Journée's Wigley hull I at forward speed: A33, B33, A55, B55, A35, A53
 # against Tables 2-I and 3-I of Delft report 0909 (validation/wigley_journee/SOURCE.md). The
 # oscillation frequencies are the report's omega' = omega_e sqrt(L/g) = 1.66 ... 6.64, i.e.
@@ -15,8 +12,8 @@ case: radiation
 hull: {wigley: {form: journee_1, freeboard: 0.1875, stations: 80, rows: 16}}
 condition: {draft: 0.1875, vcg: -0.0175}        # KG 0.170 m (report p. 2); origin midship on the waterline
 water: {density: 1000.0}                         # fresh water
-froude_number: 0.3                               # U = 1.627 m/s (forward-speed work)
-basis_flow: double_body                          # or uniform (Neumann–Kelvin) (forward-speed work)
+froude_number: 0.3                               # U = 1.627 m/s: radiation by forced oscillation
+basis_flow: double_body                          # or uniform (Neumann–Kelvin)
 dofs: [heave, pitch]
 panels: {stations: 60, girth: 12}
 free_surface: {upstream_lengths: 3.0, downstream_lengths: 4.0, side_lengths: 3.0, damping_lengths: 1.5,
