@@ -13,7 +13,7 @@ speed: 9.260   # 18 kn
 dofs: [heave, pitch]
 panels: {stations: 40, girth: 10}
 free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,
-               panels_per_length: 20, num_side: 16}
+               panels_per_length: 20, num_side: 16, filter_period: 0.38}
 time: {time_step: 0.019, duration: 67}   # ramp 3 + 3 encounter periods of 11.118 s
 structure:
   model: modes

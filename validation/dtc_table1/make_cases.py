@@ -32,6 +32,9 @@ STERN_RANGE = [-6.0, 14.0]     # m: the counter (its flat bottom near the waterl
 RAMP_PERIODS = 3
 STEADY_PERIODS = 6             # >= 5 encounter periods after the ramp (issue 13)
 TIME_STEP = 0.019              # s: 20 steps per period of the 4-node mode (2.54 Hz dry: 0.0197 s)
+# The free-surface low-pass filter every 0.38 s (20 steps of 0.019 s) as a time, so that a time-step
+# refinement keeps its dissipation per second (docs/validation.md, "Table 1 on the DTC").
+FILTER_PERIOD = 20 * TIME_STEP
 SENSOR_SIZE = [2.6, 2.6]       # m: force panels (the 6750 TEU example's 0.04 m at 1:65)
 
 
@@ -96,7 +99,7 @@ water: {{density: 1025.0}}
 {speed_line}dofs: [heave, pitch]
 panels: {{stations: 40, girth: 10}}
 free_surface: {{upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,
-               panels_per_length: 20, num_side: 16}}
+               panels_per_length: 20, num_side: 16, filter_period: {FILTER_PERIOD:g}}}
 time: {{time_step: {TIME_STEP:g}, duration: {duration:g}}}   # ramp {RAMP_PERIODS} + {steady} encounter periods of {te:.3f} s
 structure:
   model: modes
@@ -131,6 +134,7 @@ def model_scale(text, header):
     for key in ("draft", "lcg", "vcg"):
         case["condition"][key] = round(case["condition"][key] / s, 7)
     case["speed"] = round(case["speed"] / r, 6)
+    case["free_surface"]["filter_period"] = round(case["free_surface"]["filter_period"] / r, 7)
     case["time"] = {"time_step": round(case["time"]["time_step"] / r, 7),
                     "duration": round(case["time"]["duration"] / r, 4)}
     beam = case["structure"]["beam"]

@@ -10,7 +10,7 @@ water: {density: 1025.0}
 dofs: [heave, pitch]
 panels: {stations: 40, girth: 10}
 free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,
-               panels_per_length: 20, num_side: 16}
+               panels_per_length: 20, num_side: 16, filter_period: 0.38}
 time: {time_step: 0.019, duration: 30}
 structure:
   model: modes
