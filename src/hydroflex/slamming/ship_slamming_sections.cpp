@@ -176,14 +176,15 @@ double mean_of_largest_peaks(const std::vector<double>& series, std::size_t coun
 
 ShipSection ship_section_from_cut(const geometry::SectionContour& cut, const ShipSectionOptions& options,
                                   const std::string& key) {
+  const double x_user = cut.x - options.message_x_offset;  // in messages
   if (cut.points.size() < 2) {
     throw core::InputError(
-        "", 0, key, fmt::format("the hull has no section at x = {} m (the station misses the hull)", cut.x));
+        "", 0, key, fmt::format("the hull has no section at x = {} m (the station misses the hull)", x_user));
   }
   std::vector<std::string> substitutions;
   auto substitute = [&](const std::string& what) {
-    core::warn("section contour: section at x = {:.4g} m: {}", cut.x, what);
-    substitutions.push_back(fmt::format("section at x = {:.4g} m: {}", cut.x, what));
+    core::warn("section contour: section at x = {:.4g} m: {}", x_user, what);
+    substitutions.push_back(fmt::format("section at x = {:.4g} m: {}", x_user, what));
   };
   std::vector<core::Vec2> raw;
   raw.reserve(cut.points.size());
@@ -232,7 +233,7 @@ ShipSection ship_section_from_cut(const geometry::SectionContour& cut, const Shi
     const double keel_height = points.back().y() - contour.vertices().back().y();
     return {cut.x, keel_height, std::move(contour), std::move(substitutions)};
   } catch (const core::InputError& error) {
-    throw core::InputError("", 0, key, fmt::format("section at x = {} m: {}", cut.x, error.what()));
+    throw core::InputError("", 0, key, fmt::format("section at x = {} m: {}", x_user, error.what()));
   }
 }
 
@@ -420,6 +421,8 @@ ShipSlammingSections::ShipSlammingSections(const geometry::HullMesh& hull,
     }
   }
   // Cut and convert in parallel (cut_section is pure); every bad station is reported.
+  ShipSectionOptions section_options = options_.section;
+  section_options.message_x_offset = options_.message_offset.x();
   const std::size_t n = stations.size();
   std::vector<geometry::SectionContour> cuts(n);
   std::vector<std::optional<ShipSection>> converted(n);
@@ -431,7 +434,7 @@ ShipSlammingSections::ShipSlammingSections(const geometry::HullMesh& hull,
     const auto i = static_cast<std::size_t>(k);
     try {
       cuts[i] = geometry::cut_section(hull, stations[i], options_.cut);
-      converted[i] = ship_section_from_cut(cuts[i], options_.section, keys[i]);
+      converted[i] = ship_section_from_cut(cuts[i], section_options, keys[i]);
     } catch (const core::InputError& e) {
       problems[i] = e;
     } catch (...) {
@@ -471,6 +474,7 @@ void ShipSlammingSections::build_tables(const geometry::HullMesh& hull) {
       preprocess_tables(contours, options_.table, options_.cache_directory, &preprocessing_, &failures);
   // Retry failed tables on coarser contours (fewer, longer sides for the parameter problem).
   ShipSectionOptions coarser = options_.section;
+  coarser.message_x_offset = options_.message_offset.x();
   for (int attempt = 0;; ++attempt) {
     std::vector<std::size_t> failed;
     for (std::size_t i = 0; i < n; ++i)
@@ -478,11 +482,11 @@ void ShipSlammingSections::build_tables(const geometry::HullMesh& hull) {
     if (failed.empty()) break;
     if (attempt == kTableRetries) {
       const std::size_t i = failed.front();
-      throw core::NumericalError(
-          fmt::format("slamming section at x = {} m: its GWM table cannot be built ({}), also with the "
-                      "contour simplified to "
-                      "{:.3g} of its girth ({} section(s) failed)",
-                      stations[i], failures[i], coarser.simplify_tolerance, failed.size()));
+      throw core::NumericalError(fmt::format(
+          "slamming section at x = {} m: its GWM table cannot be built ({}), also with the "
+          "contour simplified to "
+          "{:.3g} of its girth ({} section(s) failed)",
+          stations[i] - options_.message_offset.x(), failures[i], coarser.simplify_tolerance, failed.size()));
     }
     coarser.simplify_tolerance = coarser.simplify_tolerance > 0.0 ? 2.0 * coarser.simplify_tolerance : 1e-3;
     std::vector<SectionContour> retry;
@@ -491,7 +495,7 @@ void ShipSlammingSections::build_tables(const geometry::HullMesh& hull) {
           "section at x = {:.4g} m: the GWM table failed ({}); retried with the contour simplified to {:.3g} "
           "of "
           "its girth",
-          stations[i], failures[i], coarser.simplify_tolerance);
+          stations[i] - options_.message_offset.x(), failures[i], coarser.simplify_tolerance);
       core::warn("slamming: {}", what);
       ShipSection s = ship_section_from_cut(cuts[i], coarser, keys[i]);
       s.substitutions.insert(s.substitutions.begin(), what);

@@ -68,6 +68,9 @@ struct ShipSectionOptions {
   /// maximum breadth, and the flare above could never slam.
   bool start_above_bulb = true;
   double bulb_level = 0.0;  ///< m, earth frame (calm waterline)
+  /// Subtracted from the station x in warnings and errors (ShipSlammingSectionsOptions::message_offset):
+  /// they quote the user's frame.
+  double message_x_offset = 0.0;
 };
 
 /// Converts a cut of a hull placed in the earth frame (calm waterplane z = 0, port–starboard
