@@ -53,8 +53,6 @@ StabilityEstimate estimate_free_surface_stability(const rankine::HemisphereRadia
   return best;
 }
 
-namespace {
-
 std::vector<double> row_major(const std::vector<core::MatrixX>& matrices) {
   std::vector<double> values;
   for (const auto& m : matrices) {
@@ -64,8 +62,6 @@ std::vector<double> row_major(const std::vector<core::MatrixX>& matrices) {
   }
   return values;
 }
-
-}  // namespace
 
 RadiationRecords::RadiationRecords(io::ResultsWriter& writer, const rankine::RadiationOptions& options,
                                    const DimensionlessFrequency& frequency_name, double length,

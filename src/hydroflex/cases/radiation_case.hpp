@@ -76,6 +76,10 @@ class RadiationRecords {
   std::vector<rankine::RigidDof> recorded_;  // impulses already in results.nc (resumed)
 };
 
+/// The matrices' entries, each row by row, one matrix after the other: the layout of a results
+/// variable over (…, dof_i, dof_j).
+[[nodiscard]] std::vector<double> row_major(const std::vector<core::MatrixX>& matrices);
+
 /// Rethrows an input error of the solver with the case file and the `time.` section on its keys.
 [[noreturn]] void throw_on_case_keys(const core::InputError& error, const std::string& case_file);
 

@@ -231,15 +231,8 @@ class HullForcedRadiationRun final : public PreparedRun {
     const std::size_t resumed = records.resume(context.resume, run_options.frequencies);
     run_options.on_frequency_done = [&](Eigen::Index w, const rankine::ForcedRadiationResult& so_far) {
       if (!records.begin(so_far.frequencies[w])) return;
-      const auto matrix = [nd](const core::MatrixX& m) {
-        std::vector<double> v(nd * nd);
-        for (std::size_t i = 0; i < nd; ++i)
-          for (std::size_t j = 0; j < nd; ++j)
-            v[i * nd + j] = m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-        return v;
-      };
-      writer.set(added_mass_id, matrix(so_far.added_mass[static_cast<std::size_t>(w)]));
-      writer.set(damping_id, matrix(so_far.damping[static_cast<std::size_t>(w)]));
+      writer.set(added_mass_id, row_major({so_far.added_mass[static_cast<std::size_t>(w)]}));
+      writer.set(damping_id, row_major({so_far.damping[static_cast<std::size_t>(w)]}));
       records.end();
     };
     std::unique_ptr<core::ProgressReporter> progress;
@@ -253,10 +246,7 @@ class HullForcedRadiationRun final : public PreparedRun {
     if (progress) progress->finish();
     const auto write_matrix = [&](const char* name, const char* units, const char* long_name,
                                   const core::MatrixX& m) {
-      std::vector<double> v;
-      for (Eigen::Index i = 0; i < m.rows(); ++i)
-        for (Eigen::Index j = 0; j < m.cols(); ++j) v.push_back(m(i, j));
-      writer.add_variable({name, {"dof_i", "dof_j"}, units, long_name}, v);
+      writer.add_variable({name, {"dof_i", "dof_j"}, units, long_name}, row_major({m}));
     };
     write_matrix("added_mass_inf", "kg", "infinite-frequency added mass a0 (local problem)",
                  result.added_mass_infinite);

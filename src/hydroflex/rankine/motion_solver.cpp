@@ -158,7 +158,7 @@ void run_group(ShipFlow& flow, const MatrixX& lhs, const MatrixX& damping, const
     motion.col(n) = q;
     velocity.col(n) = v;
     if (generalised_load) generalised_load->col(n) = load_mode_forces(flow, load_rows, load_force, q, v, acc);
-    if (sampling && n >= first_sample)
+    if (sampling && sampling->sample && n >= first_sample)
       sampling->sample(n, q, v, generalised_load ? VectorX(generalised_load->col(n)) : no_load, state);
     if (n == steps) break;
     const VectorX v_half = v + 0.5 * dt * acc;
@@ -416,9 +416,6 @@ MotionResult compute_motions(const std::vector<Panel>& body_quarter,
                                "expected the recorded samples of this decay: run without --resume");
       sampling.resume = resume;
       const GroupSampling* hooks = options.on_decay_sample || resume ? &sampling : nullptr;
-      if (resume && !sampling.sample)
-        sampling.sample = [](long long, const VectorX&, const VectorX&, const VectorX&,
-                             const std::function<std::vector<double>()>&) {};
       run_group(flow, lhs, damping, load, -1, q0, stored_steps, options.time_step, motion, velocity,
                 after_step, load_rows, loads, nonlinear_loads, hooks);
       result.steps += stored_steps;
