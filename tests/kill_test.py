@@ -79,18 +79,29 @@ def main():
         assert not leftovers, f"trial {trial}: left {leftovers}"
     print(f"{kills} SIGKILLs of `hydroflex run`: results.nc readable every time ({seen})")
 
-    # Two runs into one folder.
-    first = subprocess.Popen([CLI, "run", case, "-o", out, "-q"], stdout=subprocess.DEVNULL,
-                             stderr=subprocess.DEVNULL)
-    deadline = time.time() + 30
-    while time.time() < deadline:  # until the first run holds the lock (its pid in the lock file)
-        with open(os.path.join(out, ".hydroflex.lock")) as lock:
-            if lock.read().strip() == str(first.pid):
-                break
-        time.sleep(0.05)
-    second = subprocess.run([CLI, "run", case, "-o", out], capture_output=True, text=True)
-    first.send_signal(signal.SIGKILL)
-    first.wait()
+    # Two runs into one folder: a first run long enough (1.5 million steps, seconds) to still hold
+    # the lock when the second starts; retried when it ended before the second run got there.
+    long_case = os.path.join(work, "long.yaml")
+    with open(long_case, "w") as f:
+        f.write(CASE.replace("time_step: 0.000001", "time_step: 0.0000001"))
+    for attempt in range(5):
+        first = subprocess.Popen([CLI, "run", long_case, "-o", out, "-q"], stdout=subprocess.DEVNULL,
+                                 stderr=subprocess.DEVNULL)
+        deadline = time.time() + 30
+        while time.time() < deadline and first.poll() is None:  # until it holds the lock (its pid)
+            lock_path = os.path.join(out, ".hydroflex.lock")
+            if os.path.exists(lock_path):
+                with open(lock_path) as lock:
+                    if lock.read().strip() == str(first.pid):
+                        break
+            time.sleep(0.05)
+        second = subprocess.run([CLI, "run", case, "-o", out], capture_output=True, text=True)
+        still_running = first.poll() is None
+        first.send_signal(signal.SIGKILL)
+        first.wait()
+        if still_running:
+            break
+    assert still_running, "the first run ended before the second started, five times"
     assert second.returncode == 2, f"second run exited {second.returncode}: {second.stderr}"
     assert "in use by another hydroflex run" in second.stderr, second.stderr
     print("a second run into the same folder: exit 2,", second.stderr.strip().splitlines()[-1])
