@@ -161,7 +161,7 @@ rankine::WaveRunOptions hull_wave_options(const PlacedHullFlow& flow, const Hull
   o.ramp_periods = waves.ramp_periods;
   o.fit_periods = waves.fit_periods;
   o.basis_flow = flow.basis_flow;
-  o.hull_advection = flow.hull_advection;
+  apply_flow_forms(flow, o);
   check_upstream_extent(flow.setup, o.frequencies, o.heading, gravity);
   return o;
 }

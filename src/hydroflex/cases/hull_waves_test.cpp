@@ -727,3 +727,58 @@ TEST(HullWaves, HullAdvectionKeySelectsTucksFormInTheCase) {
 
 }  // namespace
 }  // namespace hydroflex::cases
+
+namespace hydroflex::cases {
+namespace {
+
+// The case keys `steady_pressure: {restoring, force}` reach the flow (rankine::WaveRunOptions::
+// steady_pressure_restoring, steady_force; docs/theory/rankine.md §12.2). In forced oscillation the
+// restoring C^s enters as −C^s q, in phase with q: the radiation damping is unchanged and the added
+// mass moves by −ΔC/ω_e², ΔC the change of the written c0 (a linear identity of the fit, so to
+// round-off). With the steady force a free ship settles to the sinkage that the case writes: the
+// mean heave of the record is −steady_sinkage, to the static response of the free surface and of
+// c0 that the hydrostatic estimate leaves out (a few % of it). With the uniform basis flow the key
+// is refused on its name.
+TEST(HullWaves, SteadyPressureKeysReachTheFlowOfTheCase) {
+  const std::string forced =
+      "froude_number: 0.3\nfrequencies: [7.0]\nforced_oscillation: {amplitude: 0.001, ramp_periods: 1, "
+      "fit_periods: 1}\n";
+  io::ResultsFile plain(run_hull_motions(wigley_radiation_case(forced), "hull_radiation_no_steady"));
+  io::ResultsFile stiff(
+      run_hull_motions(wigley_radiation_case(forced + "steady_pressure: {restoring: true}\n"),
+                       "hull_radiation_steady_restoring"));
+  const auto c_plain = plain.values("local_restoring"), c_stiff = stiff.values("local_restoring");
+  const auto a_plain = plain.values("added_mass"), a_stiff = stiff.values("added_mass");
+  const auto b_plain = plain.values("radiation_damping"), b_stiff = stiff.values("radiation_damping");
+  ASSERT_EQ(c_plain.size(), 4U);
+  ASSERT_EQ(c_stiff.size(), 4U);
+  const double omega = 7.0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double shift = -(c_stiff[k] - c_plain[k]) / (omega * omega);
+    EXPECT_NEAR(a_stiff[k] - a_plain[k], shift, 1e-9 * std::abs(a_plain[0])) << k;
+    EXPECT_NEAR(b_stiff[k], b_plain[k], 1e-9 * std::abs(b_plain[0])) << k;
+  }
+  EXPECT_GT(c_stiff[0], c_plain[0]);  // the steady pressure stiffens heave (C^s_33 > 0)
+
+  const auto results =
+      run_hull_motions(wigley_motions_case("froude_number: 0.3\nsteady_pressure: {force: true}\n"),
+                       "hull_motions_steady_force");
+  io::ResultsFile file(results);
+  const auto heave = file.values("motion_heave");
+  ASSERT_GT(heave.size(), 40U);
+  double mean = 0.0;
+  const std::size_t from = heave.size() * 3 / 4;
+  for (std::size_t i = from; i < heave.size(); ++i) mean += heave[i];
+  mean /= static_cast<double>(heave.size() - from);
+  const double sinkage = file.values("steady_sinkage").at(0);
+  std::printf("steady force: mean heave %.5g m, steady_sinkage %.5g m\n", mean, sinkage);
+  EXPECT_GT(sinkage, 0.0);
+  EXPECT_NEAR(-mean / sinkage, 1.0, 0.05);
+
+  const std::string uniform =
+      wigley_radiation_case(forced + "basis_flow: uniform\nsteady_pressure: {force: true}\n");
+  EXPECT_NE(problems_of(uniform).find("steady_pressure"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hydroflex::cases

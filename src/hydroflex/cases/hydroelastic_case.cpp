@@ -354,7 +354,7 @@ class HydroelasticRun final : public PreparedRun {
 
     rankine::WaveRunOptions options = rankine::wave_run_options_from(flow.setup.options);
     options.basis_flow = flow.basis_flow;
-    options.hull_advection = flow.hull_advection;
+    apply_flow_forms(flow, options);
     double omega = 0.0;
     std::optional<RealisedSea> sea;
     if (input_.sea) {

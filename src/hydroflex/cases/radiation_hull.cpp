@@ -316,7 +316,7 @@ class HullForcedRadiationRun final : public PreparedRun {
     rankine::ForcedRadiationOptions o;
     static_cast<rankine::WaveRunOptions&>(o) = rankine::wave_run_options_from(flow.setup.options);
     o.basis_flow = flow.basis_flow;
-    o.hull_advection = flow.hull_advection;
+    apply_flow_forms(flow, o);
     o.dofs = input_.dofs;
     const double gravity = input_.rankine.water.gravity;
     o.frequencies = radiation_frequencies(input_.frequencies, flow.setup.waterline_length, gravity);
@@ -408,13 +408,36 @@ HullRankineInput read_hull_rankine_input(io::CaseDocument& doc, io::CaseNode& ro
                  "expected `hull_advection: tuck` with `basis_flow: double_body` only (Tuck's "
                  "theorem needs a basis flow tangent to the hull); found basis_flow: uniform");
   }
+  if (root.has("steady_pressure")) {
+    auto steady = root.section("steady_pressure");
+    in.steady_pressure_force = steady.boolean("force", false);
+    in.steady_pressure_restoring = steady.boolean("restoring", false);
+    steady.finish();
+    if ((in.steady_pressure_force || in.steady_pressure_restoring) &&
+        s.basis_flow != rankine::BasisFlowKind::double_body) {
+      root.problem("steady_pressure",
+                   "expected `steady_pressure` with `basis_flow: double_body` only (the uniform stream "
+                   "has no steady pressure on the hull); found basis_flow: uniform");
+    }
+  }
   for (const char* key : {"mesh", "sections"}) root.accept(key);  // `hydroflex mesh` blocks
   return in;
 }
 
+void apply_flow_forms(const PlacedHullFlow& flow, rankine::WaveRunOptions& options) {
+  options.hull_advection = flow.hull_advection;
+  options.steady_force = flow.steady_pressure_force;
+  options.steady_pressure_restoring = flow.steady_pressure_restoring;
+}
+
 PlacedHullFlow place_hull_flow(const HullRankineInput& input, bool with_basis_flow) {
-  PlacedHullFlow result{
-      float_hull(input.hull, input.condition, input.water), 0.0, {}, {}, input.hull_advection};
+  PlacedHullFlow result{float_hull(input.hull, input.condition, input.water),
+                        0.0,
+                        {},
+                        {},
+                        input.hull_advection,
+                        input.steady_pressure_force,
+                        input.steady_pressure_restoring};
   // Rotations about the hydrostatic reference point (hydrostatics.reference_x) on the waterplane.
   result.reference_x = result.floating.hydrostatics.reference_x;
   const auto placed = result.floating.placed.translated(core::Vec3(-result.reference_x, 0.0, 0.0));

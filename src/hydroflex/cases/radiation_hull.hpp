@@ -43,6 +43,11 @@ struct HullRankineInput {
   /// `hull_advection: gradient | tuck`: the form of the W_Φ·∇φ hull-pressure term at speed
   /// (rankine::HullAdvectionForm; docs/user/radiation.md, "Forward speed").
   rankine::HullAdvectionForm hull_advection = rankine::HullAdvectionForm::gradient;
+  /// `steady_pressure: {force, restoring}` (both false by default): the double body's steady
+  /// pressure as a constant load (sinkage force and trim moment) and its restoring C^s in c0
+  /// (rankine::WaveRunOptions::steady_force, steady_pressure_restoring; docs/user/radiation.md).
+  bool steady_pressure_force = false;
+  bool steady_pressure_restoring = false;
 };
 [[nodiscard]] HullRankineInput read_hull_rankine_input(io::CaseDocument& doc, io::CaseNode& root);
 
@@ -56,7 +61,13 @@ struct PlacedHullFlow {
   /// The double-body (or uniform) basis flow of the half hull at forward speed; null at U = 0.
   std::shared_ptr<const rankine::BasisFlow> basis_flow;
   rankine::HullAdvectionForm hull_advection = rankine::HullAdvectionForm::gradient;  ///< the case's form
+  bool steady_pressure_force = false;      ///< the case's `steady_pressure.force`
+  bool steady_pressure_restoring = false;  ///< the case's `steady_pressure.restoring`
 };
+/// The forms and steady-pressure switches of the case's flow (hull_advection, steady_pressure) set
+/// on a run's options: every Rankine kind with a hull takes them from here.
+void apply_flow_forms(const PlacedHullFlow& flow, rankine::WaveRunOptions& options);
+
 /// `with_basis_flow` false: no basis flow even at speed (`hydroflex check`: grid and speed only).
 [[nodiscard]] PlacedHullFlow place_hull_flow(const HullRankineInput& input, bool with_basis_flow = true);
 
