@@ -8,10 +8,13 @@ hull: {file: ../../out/dtc_full_scale/DTC-full-scale.stl, format: stl}
 condition: {draft: 14.5, trim_deg: 0.0, lcg: 174.056, vcg: 19.85}   # design draught; KG assumed (SOURCE.md)
 water: {density: 1025.0}
 speed: 9.260   # 18 kn
+# basis_flow: uniform (Neumann-Kelvin): the double-body basis flow stagnates behind the transom, where
+# a refined free surface carries a growing mode (docs/validation.md, "Table 1 on the DTC").
+basis_flow: uniform
 dofs: [heave, pitch]
-panels: {stations: 40, girth: 10}
+panels: {stations: 60, girth: 14}
 free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,
-               panels_per_length: 20, num_side: 16, filter_period: 0.38}
+               panels_per_length: 40, num_side: 32, filter_period: 0.38}
 time: {time_step: 0.019, duration: 92}   # ramp 3 + 6 encounter periods of 10.145 s
 structure:
   model: modes

@@ -1,16 +1,19 @@
 # The seed's Table 1 case 17 on the DTC at MODEL scale 1:59.407 (Froude scaling of case_17.yaml,
 # sea-water density kept; SOURCE.md): the same run as a tank test would make it, on the unscaled
 # STL of openfoam-examples. Written by make_cases.py (edit there).
+# basis_flow: uniform (Neumann-Kelvin): the double-body basis flow stagnates behind the transom, where
+# a refined free surface carries a growing mode (docs/validation.md, "Table 1 on the DTC").
 #   hydroflex run validation/dtc_table1/case_17_model_scale.yaml -o out/dtc_table1/17_model_scale
 case: hydroelastic
 hull: {file: /usr/share/doc/openfoam-examples/examples/resources/geometry/DTC-scaled.stl.gz, format: stl}
 condition: {draft: 0.244079, trim_deg: 0.0, lcg: 2.9298904, vcg: 0.3341357}
 water: {density: 1025.0}
 speed: 1.201413
+basis_flow: uniform
 dofs: [heave, pitch]
-panels: {stations: 40, girth: 10}
-free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0, panels_per_length: 20,
-  num_side: 16, filter_period: 0.049302}
+panels: {stations: 60, girth: 14}
+free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0, panels_per_length: 40,
+  num_side: 32, filter_period: 0.049302}
 time: {time_step: 0.0024651, duration: 13.104}
 structure:
   model: modes

@@ -36,6 +36,16 @@ TIME_STEP = 0.019              # s: 20 steps per period of the 4-node mode (2.54
 # refinement keeps its dissipation per second (docs/validation.md, "Table 1 on the DTC").
 FILTER_PERIOD = 20 * TIME_STEP
 SENSOR_SIZE = [2.6, 2.6]       # m: force panels (the 6750 TEU example's 0.04 m at 1:65)
+# The flow mesh and basis flow of the six Table 1 cases: Neumann-Kelvin at 40 free-surface panels per
+# L, the configuration that converges in the wave VBM and the slamming loads (docs/validation.md,
+# "Why the 60-per-L run fell, and what converges"). The double body stagnates behind the DTC's
+# transom and cannot be refined past 40 per L there without a transom condition.
+TABLE1_MESH = {"basis_flow": "uniform", "stations": 60, "girth": 14, "panels_per_length": 40, "num_side": 32}
+# The ring (the wet-frequency tuning of SOURCE.md) and the 5-minute demo keep the coarse mesh they
+# were made with: double body, body 40 x 10, 20 free-surface panels per L.
+COARSE_MESH = {"basis_flow": None, "stations": 40, "girth": 10, "panels_per_length": 20, "num_side": 16}
+NK_COMMENT = ("# basis_flow: uniform (Neumann-Kelvin): the double-body basis flow stagnates behind the transom, where\n"
+              "# a refined free surface carries a growing mode (docs/validation.md, \"Table 1 on the DTC\").\n")
 
 
 def sensors(tri, xs, zs_of_x, gauges):
@@ -79,7 +89,7 @@ def encounter_period(period, heading_deg, speed):
 
 
 def case_text(name, period, height, heading, knots, region, sensor_rows, hull, masses, steady, header,
-              cache="../../out/dtc_table1/slamming_cache"):
+              cache="../../out/dtc_table1/slamming_cache", mesh=TABLE1_MESH):
     speed = knots * KNOT
     te = encounter_period(period, heading, speed)
     duration = round((RAMP_PERIODS + steady) * te + 0.5)
@@ -92,15 +102,19 @@ def case_text(name, period, height, heading, knots, region, sensor_rows, hull, m
                 f"    - {{x_range: [{STERN_RANGE[0]:g}, {STERN_RANGE[1]:g}], sections: 20}}\n"
                 f"    - {{x_range: [{BOW_RANGE[0]:g}, {BOW_RANGE[1]:g}], sections: 41}}")
     speed_line = f"speed: {speed:.3f}   # {knots:g} kn\n" if knots > 0 else ""
+    basis_line = ""
+    if mesh["basis_flow"]:
+        at_rest = "# At zero speed the two basis flows coincide; the key keeps the six cases alike.\n"
+        basis_line = f"{NK_COMMENT}{'' if knots > 0 else at_rest}basis_flow: {mesh['basis_flow']}\n"
     return f"""{header}
 case: hydroelastic
 hull: {{file: {hull}, format: stl}}
 condition: {{draft: 14.5, trim_deg: 0.0, lcg: 174.056, vcg: 19.85}}   # design draught; KG assumed (SOURCE.md)
 water: {{density: 1025.0}}
-{speed_line}dofs: [heave, pitch]
-panels: {{stations: 40, girth: 10}}
+{speed_line}{basis_line}dofs: [heave, pitch]
+panels: {{stations: {mesh['stations']}, girth: {mesh['girth']}}}
 free_surface: {{upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,
-               panels_per_length: 20, num_side: 16, filter_period: {FILTER_PERIOD:g}}}
+               panels_per_length: {mesh['panels_per_length']}, num_side: {mesh['num_side']}, filter_period: {FILTER_PERIOD:g}}}
 time: {{time_step: {TIME_STEP:g}, duration: {duration:g}}}   # ramp {RAMP_PERIODS} + {steady} encounter periods of {te:.3f} s
 structure:
   model: modes
@@ -177,7 +191,7 @@ def main():
             f.write(text)
     header = ("# The seed's Table 1 case 17 on the DTC at MODEL scale 1:59.407 (Froude scaling of case_17.yaml,\n"
               "# sea-water density kept; SOURCE.md): the same run as a tank test would make it, on the unscaled\n"
-              "# STL of openfoam-examples. Written by make_cases.py (edit there).\n"
+              "# STL of openfoam-examples. Written by make_cases.py (edit there).\n" + NK_COMMENT +
               "#   hydroflex run validation/dtc_table1/case_17_model_scale.yaml -o out/dtc_table1/17_model_scale")
     with open(os.path.join(HERE, "case_17_model_scale.yaml"), "w") as f:
         f.write(model_scale(case_text("17", *TABLE1["17"], bow, hull, "dtc_segment_masses.csv",
@@ -190,14 +204,16 @@ def main():
               "#   /usr/bin/python3 validation/dtc_table1/make_full_scale_hull.py\n"
               "#   hydroflex run examples/hydroelastic_dtc_case17_demo.yaml -o out/demo && hydroflex plot out/demo/results.nc")
     text = case_text("17", *TABLE1["17"], bow, "../out/dtc_full_scale/DTC-full-scale.stl",
-                     "../validation/dtc_table1/dtc_segment_masses.csv", 3, header, cache="../out/slamming_cache")
+                     "../validation/dtc_table1/dtc_segment_masses.csv", 3, header, cache="../out/slamming_cache",
+                     mesh=COARSE_MESH)
     with open(os.path.join(ROOT, "examples", "hydroelastic_dtc_case17_demo.yaml"), "w") as f:
         f.write(text)
     ring = ("# Calm-water ring of the DTC at zero speed: the 2-node mode released from q = 100 kg^0.5 m; the\n"
             "# period of its modal coordinate gives the wet 2-node frequency (SOURCE.md, wet_frequency.py).\n"
             "# Written by make_cases.py.\n"
             "#   hydroflex run validation/dtc_table1/ring_2node.yaml -o out/dtc_table1/ring_2node\n")
-    body = case_text("ring", 15.4, 1.0, 180, 0.0, "bow", bow, hull, "dtc_segment_masses.csv", 3, ring)
+    body = case_text("ring", 15.4, 1.0, 180, 0.0, "bow", bow, hull, "dtc_segment_masses.csv", 3, ring,
+                     mesh=COARSE_MESH)
     body = body.split("waves:")[0]   # calm water: no waves, slamming or sensors
     body = re.sub(r"time: \{[^}]*\}.*\n", f"time: {{time_step: {TIME_STEP:g}, duration: 30}}\n", body)
     body += "initial: {mode: vertical_bending_2node, value: 100.0}\nsectional_loads: {cuts_x: [177.5]}\n"
