@@ -753,10 +753,11 @@ TEST(HydroelasticCase, BeamModelBadInputNamesTheKey) {
 }
 
 // The discriminating check of `elastic_local_damping` (docs/theory/hydroelastic.md §9), on the mesh
-// where it matters: the DTC of Table 1 at model scale (case_17_model_scale.yaml: 469 half-hull
-// panels, 20 free-surface panels per L) at 18 kn full scale, a calm-water 2-node ring with the 2 %
-// structural damping. With b0 as formed by the hull gradient (`computed`) its diagonal cancels
-// the structural damping and the ring hardly decays; the default keeps b0's antisymmetric part and
+// where it matters: the DTC of Table 1 at model scale (case_17_model_scale.yaml, brought back to the
+// double-body basis flow that b0 and Tuck's form are about, and to the 469 half-hull panels and 20
+// free-surface panels per L that the check was made on) at 18 kn full scale, a calm-water 2-node
+// ring with the 2 % structural damping. With b0 as formed by the hull gradient (`computed`) its diagonal
+// cancels the structural damping and the ring hardly decays; the default keeps b0's antisymmetric part and
 // the ring decays at nearly the structural rate; Tuck's form (`hull_advection: tuck`), whose b0
 // is antisymmetric by construction, applied as formed decays alike: the dropped diagonal was
 // discretisation error. Bounds: the structural rate is 0.02 × f_dry/f_wet ≈ 0.014 of the wet mode,
@@ -770,7 +771,19 @@ TEST(HydroelasticCase, ElasticLocalDampingCorrectionIsConfirmedByTucksFormOnTheD
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_NE(text.find("\nwaves:"), std::string::npos);
   text.erase(text.find("\nwaves:") + 1);  // calm water: no waves, cuts, slamming or sensors
-  text.replace(text.find("duration: 13.104"), 16, "duration: 1.8");
+  const auto replace = [&text](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) {
+      ADD_FAILURE() << "case_17_model_scale.yaml has no `" << from << "`";
+      return;
+    }
+    text.replace(at, from.size(), to);
+  };
+  replace("duration: 13.104", "duration: 1.8");
+  replace("basis_flow: uniform\n", "");
+  replace("panels: {stations: 60, girth: 14}", "panels: {stations: 40, girth: 10}");
+  replace("panels_per_length: 40", "panels_per_length: 20");
+  replace("num_side: 32", "num_side: 16");
   text.replace(
       text.find("dtc_segment_masses_model_scale.csv"), 34,
       std::string(HYDROFLEX_SOURCE_DIR) + "/validation/dtc_table1/dtc_segment_masses_model_scale.csv");
