@@ -33,7 +33,7 @@ import math
 
 import numpy as np
 
-DEFAULT_PERIODS = 2          # low-pass window in ring periods: rejects the 3-node ring and the slow sag
+DEFAULT_PERIODS = 1          # low-pass window in ring periods: short, to leave free decays between slams
 DEFAULT_THRESHOLD = 0.05     # slam = |modal force| above this fraction of its largest value
 
 
@@ -169,14 +169,15 @@ def _fit_decay(t, envelope, free):
 
 
 def whipping_per_slam(t, whipping, frequency, slams, damping_ratio=None, periods=DEFAULT_PERIODS,
-                      min_free_periods=0.5):
+                      min_free_periods=0.5, fit_after=-math.inf):
     """The ring amplitude |a_k| each slam adds to `whipping` (e.g. whipping_vertical_bending_moment
     at a cut) at `frequency` (Hz, the wet 2-node frequency). `slams`: [(onset, end)] in s, sorted,
     at least the filter support apart (`slam_intervals(..., merge_gap=filter_support(f))`).
 
-    lambda is fitted from the free decays between slams (intervals of >= `min_free_periods` ring
-    periods once the filters' half support h is cut off both ends); with `damping_ratio` given only
-    its frequency part is fitted. Slams too near the record's ends to have c at t- and t+ are
+    lambda is fitted from the free decays between slams after `fit_after` (s; pass the ramp's end:
+    during the ramp the wave still grows), intervals of >= `min_free_periods` ring periods once the
+    filters' half support h is cut off both ends; with `damping_ratio` given only its frequency
+    part is fitted. Slams too near the record's ends to have c at t- and t+ are
     skipped. Raises ValueError on slams out of order or too close, or when lambda cannot be fitted
     and no damping_ratio is given."""
     t = np.asarray(t, dtype=float)
@@ -195,9 +196,9 @@ def whipping_per_slam(t, whipping, frequency, slams, damping_ratio=None, periods
     bounds = [t[0]] + [x for slam in slams for x in slam] + [t[-1]]
     free = []
     for start, stop in zip(bounds[0::2], bounds[1::2]):
-        mask = inside & (t >= start + half) & (t <= stop - half)
-        if stop - start - 2.0 * half >= min_free_periods * ring_period:
-            free.append(mask)
+        start = max(start + half, fit_after)
+        if stop - half - start >= min_free_periods * ring_period:
+            free.append(inside & (t >= start) & (t <= stop - half))
     slopes = _fit_decay(t, envelope, free)
     if slopes is None:
         if damping_ratio is None:

@@ -63,13 +63,13 @@ def _truth(result, slam_times, amplitudes=AMPLITUDES):
     return np.array([amplitudes[list(slam_times).index(onset)] for onset, _ in result.slams])
 
 
-SLAMS = 6.0 + ENCOUNTER * np.arange(AMPLITUDES.size)
+SLAMS = 3.0 + ENCOUNTER * np.arange(AMPLITUDES.size)
 
 
 def test_superposed_rings_give_each_slams_amplitude_with_the_damping_given():
     t, w = _record(SLAMS)
     result = W.whipping_per_slam(t, w, F2, [(x, x) for x in SLAMS], damping_ratio=ZETA * OMEGA_N / OMEGA_D)
-    # The first slam is 6 s in: c(t-) would need data before t = 0, so it is skipped.
+    # The first slam is 3 s in: c(t-) would need data before t = 0, so it is skipped.
     assert len(result.slams) == AMPLITUDES.size - 1
     error = np.abs(result.amplitudes - _truth(result, SLAMS))
     assert np.all(error <= _bound(result, SLAMS, result.leakage + 2 * QUADRATURE))
@@ -96,7 +96,7 @@ def test_fitted_damping_and_frequency_of_the_free_decays():
 
 
 def test_the_3node_ring_and_the_slow_sag_are_rejected_to_the_filters_gain_on_them():
-    f3, zeta3, three_node_share = 1.04, 0.02, 0.3
+    f3, zeta3, three_node_share = 1.04, 0.02, 0.1
     sag_frequency, sag_amplitude = 1.0 / ENCOUNTER, 0.5
     t, w = _record(SLAMS)
     s3 = complex(-zeta3 * 2 * math.pi * f3, 2 * math.pi * f3)
@@ -114,8 +114,25 @@ def test_the_3node_ring_and_the_slow_sag_are_rejected_to_the_filters_gain_on_the
     bound += 2.0 * sag * math.exp(SIGMA * 0.5 * W.filter_support(F2))
     error = np.abs(result.amplitudes - _truth(result, SLAMS))
     assert np.all(error <= bound)
-    # The filters make these small: without them the bound would be of the order of the amplitudes.
-    assert three_node < 0.1 and sag < 0.05 * sag_amplitude
+    # The one-period low-pass passes a quarter of the 3-node ring (a longer window rejects more but
+    # leaves no free decay between the DTC's slams; at midship the 3-node mode bends little); the
+    # high-pass takes out the slow sag.
+    assert three_node < 0.3 and sag < 0.05 * sag_amplitude
+
+
+def test_the_damping_is_fitted_after_the_ramp_only():
+    ramp = 20.0
+    slams = ramp + ENCOUNTER * np.arange(7)
+    t, w = _record(slams, duration=ramp + 7 * ENCOUNTER + 5.0)
+    # During the ramp the wave, so the ring, grows: here at 0.05 1/s up to the first slam's start.
+    growing = t < ramp
+    w[growing] = 0.5 * np.exp(0.05 * (t[growing] - ramp)) * np.cos(OMEGA_D * t[growing])
+    w[~growing] += 0.5 * np.exp(-SIGMA * (t[~growing] - ramp)) * np.cos(OMEGA_D * t[~growing])
+    intervals = [(x, x) for x in slams]
+    fitted = W.whipping_per_slam(t, w, F2, intervals, fit_after=ramp)
+    assert fitted.damping_ratio == pytest.approx(ZETA * OMEGA_N / OMEGA_D, rel=0.02)
+    biased = W.whipping_per_slam(t, w, F2, intervals)
+    assert abs(biased.damping_ratio - ZETA) > 0.2 * ZETA
 
 
 def test_one_ring_alone_is_its_amplitude():
@@ -149,7 +166,7 @@ def test_bad_input_is_refused_with_the_reason():
     with pytest.raises(ValueError, match="ends .* before its onset"):
         W.whipping_per_slam(t, w, F2, [(20.0, 19.0)])
     with pytest.raises(ValueError, match="give damping_ratio"):
-        W.whipping_per_slam(t[:700], w[:700], F2, [(6.0, 6.0)])
+        W.whipping_per_slam(t[:500], w[:500], F2, [(5.0, 5.0)])
     with pytest.raises(ValueError, match="frequency must be > 0"):
         W.demodulate(t, w, 0.0)
     with pytest.raises(ValueError, match="threshold"):
