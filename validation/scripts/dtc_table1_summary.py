@@ -12,6 +12,12 @@ nearest --cut (default midship, 177.5 m from the AP):
   whipping     the largest |whipping_vertical_bending_moment| (total minus without slamming);
   hog / sag    the largest and smallest total VBM, and those without slamming;
   whip share   whipping peak / largest |total VBM|;
+  per slam     the 2-node ring amplitude each slam adds to the whipping VBM, whatever the earlier
+               rings left (complex demodulation at the wet 2-node frequency, the rings' frequency and
+               damping fitted from the free decays between the steady slams; hydroflex_post.whipping,
+               docs/theory/statistics.md §8):
+               mean and sample standard deviation over the slams after the ramp (slams: the 2-node
+               modal slamming force above 5 % of its largest value), with the number of slams;
   modal 2-node the largest 2-node modal slamming force;
   sensors      sensor_peak_mean3 (whole run): the largest of the force panels, the largest of
                their impact parts (sensor_peak_mean3_impact) and the largest gauge pressure.
@@ -19,11 +25,15 @@ No reference values: the structural model is an ASSUMPTION (validation/dtc_table
 import argparse
 import math
 import os
+import sys
 
 import numpy as np
 import yaml
 
 from compare_common import GRAVITY, harmonic_fit, open_results
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from hydroflex_post import whipping  # noqa: E402
 
 
 def encounter_period(case):
@@ -57,6 +67,12 @@ def summary(path, cut):
     two = modes.index("vertical_bending_2node")
     f2 = float(ds["wet_frequency_estimate"][two])
     _, wave_amplitude, *_ = harmonic_fit(tw, calm, te, 1)
+    modal = np.asarray(ds["modal_slamming_force"][:, two])
+    slams = whipping.slam_intervals(t, modal, merge_gap=whipping.filter_support(f2))
+    steady_start = float(t[window][0])
+    per_slam = whipping.whipping_per_slam(t, np.asarray(ds["whipping_vertical_bending_moment"][:, k]), f2, slams,
+                                          fit_after=steady_start)
+    steady_slams = per_slam.summary(after=steady_start)
     kinds = [str(s) for s in ds["sensor_kind"][:]]
     mean3 = np.asarray(ds["sensor_peak_mean3"][:])
     mean3_impact = np.asarray(ds["sensor_peak_mean3_impact"][:])
@@ -71,7 +87,8 @@ def summary(path, cut):
         "whip": float(np.abs(whip).max()), "hog": float(total.max()), "sag": float(total.min()),
         "hog0": float(calm.max()), "sag0": float(calm.min()),
         "share": float(np.abs(whip).max() / np.abs(total).max()),
-        "modal": float(np.asarray(ds["modal_slamming_force"][:, two])[window].max()),
+        "modal": float(modal[window].max()),
+        "per_slam": steady_slams, "ring_damping": per_slam.damping_ratio, "ring_frequency": per_slam.ring_frequency,
         "sensor": str(ds["sensor"][top]) if top is not None else "-",
         "force": float(mean3[top]) if top is not None else float("nan"),
         "impact_sensor": str(ds["sensor"][top_impact]) if top_impact is not None else "-",
@@ -86,13 +103,16 @@ def main():
     parser.add_argument("--cut", type=float, default=177.5, help="x of the cut, m from the AP")
     args = parser.parse_args()
     print("| run | Te (s), periods | wave VBM ampl. | springing peak | whipping peak | total hog / sag "
-          "| without slamming hog / sag | whip share | 2-node modal slam peak | force mean3: total; impact | gauge mean3 |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "| without slamming hog / sag | whip share | whipping per slam, mean of the steady slams ± sd (n; ring f, ζ) "
+          "| 2-node modal slam peak | force mean3: total; impact | gauge mean3 |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for path in args.results:
         s = summary(path, args.cut)
         print(f"| {s['name']} (cut {s['cut']:g} m) | {s['te']:.2f}, {s['periods']:.1f} | {s['wave'] / 1e9:.2f} GN m "
               f"| {s['spring'] / 1e9:.3f} GN m | {s['whip'] / 1e9:.2f} GN m | {s['hog'] / 1e9:.2f} / {s['sag'] / 1e9:.2f} GN m "
-              f"| {s['hog0'] / 1e9:.2f} / {s['sag0'] / 1e9:.2f} GN m | {100 * s['share']:.0f} % | {s['modal']:.3g} "
+              f"| {s['hog0'] / 1e9:.2f} / {s['sag0'] / 1e9:.2f} GN m | {100 * s['share']:.0f} % "
+              f"| {s['per_slam']['mean'] / 1e9:.2f} ± {s['per_slam']['std'] / 1e9:.2f} GN m ({s['per_slam']['count']}; "
+              f"{s['ring_frequency']:.4f} Hz, {s['ring_damping']:.4f}) | {s['modal']:.3g} "
               f"| {s['sensor']} {s['force'] / 1e3:.0f} kN; {s['impact_sensor']} {s['impact'] / 1e3:.0f} kN | {s['pressure'] / 1e3:.0f} kPa |")
 
 
