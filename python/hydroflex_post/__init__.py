@@ -8,7 +8,8 @@
 `open_results` returns an xarray.Dataset with the file's dimensions (time, section, sensor, mode,
 …), `units`/`long_name` attributes on every variable and the run metadata (hydroflex version, git
 hash, resolved case, status) in `ds.attrs`. `hydroflex_post.plot` draws the PNG plots that
-`hydroflex plot` makes.
+`hydroflex plot` makes. `hydroflex_post.whipping` measures the whipping ring each slam adds in a
+regular-wave run (docs/theory/statistics.md §8).
 """
 
 from .results import open_results, variable_groups, ResultsError  # noqa: F401
