@@ -15,6 +15,7 @@
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
 #include "hydroflex/rankine/hemisphere_mesh.hpp"
+#include "hydroflex/rankine/local_vertical_derivative.hpp"
 #include "hydroflex/rankine/ship_flow.hpp"
 #include "hydroflex/rankine/surface_gradient.hpp"
 #include "hydroflex/waves/airy_wave.hpp"
@@ -116,6 +117,7 @@ WaveRunOptions wave_run_options_from(const RadiationOptions& radiation) {
   o.boundary = radiation.boundary;
   o.allow_unstable_time_step = radiation.allow_unstable_time_step;
   o.vertical_step = radiation.vertical_step;
+  o.waterline_ramp = radiation.waterline_ramp;
   o.fore_aft_symmetric = radiation.fore_aft_symmetric;
   o.beach_damping = radiation.beach_damping;
   o.filter_patches = radiation.filter_patches;
@@ -559,16 +561,14 @@ ParityGroupFlow::ParityGroupFlow(const std::vector<Panel>& body_quarter,
     for (const auto& mode : modes_)
       local_weights.push_back(local.body_basis().integration_weights(generalized_normal(body_quarter, mode)));
     // ∂χ/∂z on z = 0 of a local potential χ (odd in z): −χ(z = −ε)/ε + O(ε²).
+    std::vector<Vec3> fs_centroids;
+    fs_centroids.reserve(free_surface_quarter.size());
+    for (const auto& p : free_surface_quarter) fs_centroids.push_back(p.centroid);
+    const LocalVerticalDerivative local_vertical(local, fs_centroids, options.vertical_step,
+                                                 options.waterline_ramp);
     const auto vertical_derivative = [&](const VectorX& potential, const VectorX& data) {
-      VectorX dz(nf);
-      const double eps = options.vertical_step;
-#pragma omp parallel for schedule(dynamic, 8)
-      for (Eigen::Index i = 0; i < nf; ++i) {
-        Vec3 point = free_surface_quarter[static_cast<std::size_t>(i)].centroid;
-        point.z() = -eps;
-        dz[i] = -local.potential_at(point, potential, data, VectorX(), VectorX()) / eps;
-      }
-      return VectorX(m.memory->free_surface_basis().coefficients_from_values(dz));
+      return VectorX(
+          m.memory->free_surface_basis().coefficients_from_values(local_vertical(potential, data)));
     };
     const MatrixX m_terms = basis_flow_terms ? rigid_m_terms(*options.basis_flow) : MatrixX();
     const double factor = options.density * copies;

@@ -96,6 +96,8 @@ struct WaveRunOptions {
   bool allow_unstable_time_step = false;
   /// Step for ∂N/∂z on z = 0 of the local problem (as in RadiationOptions), m.
   double vertical_step = 1e-4;
+  /// The waterline junction of the local flow's ∂χ/∂z (as in RadiationOptions).
+  bool waterline_ramp = true;
   /// Progress (optional): called after every time step with the steps done and the total of the
   /// whole run (every parity group, every frequency).
   std::function<void(long long done, long long total)> on_step;

@@ -14,6 +14,7 @@
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/rankine/hemisphere_mesh.hpp"
+#include "hydroflex/rankine/local_vertical_derivative.hpp"
 
 namespace hydroflex::rankine {
 
@@ -134,6 +135,11 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
       normals.push_back(generalized_normal(body_quarter, options.dofs[static_cast<std::size_t>(d)]));
     std::vector<VectorX> force_weights;  // ∬ n_j B_c dS over the stored quarter
     for (const auto& nj : normals) force_weights.push_back(local.body_basis().integration_weights(nj));
+    std::vector<Vec3> fs_centroids;
+    fs_centroids.reserve(free_surface_quarter.size());
+    for (const auto& p : free_surface_quarter) fs_centroids.push_back(p.centroid);
+    const LocalVerticalDerivative local_vertical(local, fs_centroids, options.vertical_step,
+                                                 options.waterline_ramp);
     for (std::size_t a = 0; a < members.size(); ++a) {
       const VectorX body_data = local.body_basis().coefficients_from_values(normals[a]);
       const VectorX local_potential = local.solve(body_data, VectorX()).body_potential;
@@ -142,15 +148,8 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
             options.density * copies * force_weights[b].dot(local_potential);
       }
       // ∂N/∂z = −N(z = −ε)/ε + O(ε²) at the free-surface centroids (N is odd in z).
-      VectorX dz(nf);
-      const double eps = options.vertical_step;
-#pragma omp parallel for schedule(dynamic, 8)
-      for (Eigen::Index i = 0; i < nf; ++i) {
-        Vec3 point = free_surface_quarter[static_cast<std::size_t>(i)].centroid;
-        point.z() = -eps;
-        dz[i] = -local.potential_at(point, local_potential, body_data, VectorX(), VectorX()) / eps;
-      }
-      initial_elevation.push_back(memory.free_surface_basis().coefficients_from_values(dz));
+      initial_elevation.push_back(
+          memory.free_surface_basis().coefficients_from_values(local_vertical(local_potential, body_data)));
     }
     result.assembly_seconds += local.assembly_seconds();
     result.factorisation_seconds += local.factorisation_seconds();

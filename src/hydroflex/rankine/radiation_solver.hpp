@@ -53,6 +53,9 @@ struct RadiationOptions {
   bool allow_unstable_time_step = false;
   /// Step for ∂N/∂z on z = 0 by the odd-symmetric difference −N(z = −ε)/ε (error O(ε²)), m.
   double vertical_step = 1e-4;
+  /// ∂N/∂z next to constant waterline panels with their dipole ramped to zero at the waterline
+  /// (local_vertical_derivative.hpp); false: the constant panel value up to the waterline.
+  bool waterline_ramp = true;
 
   /// Free-surface snapshots (optional): called with the dof of the impulse, t_n and ζ(t_n) at the
   /// centroids of the quarter free-surface panels (centroid values, converted from the basis
