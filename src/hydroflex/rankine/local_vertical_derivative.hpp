@@ -10,7 +10,7 @@
 /// line vortex of that strength (Hess & Smith 1967), so the representation formula gives ∂χ/∂z ≈
 /// χ_j/(π d) at a distance d from the waterline — a spurious term whose integral over the free
 /// surface grows like ln(1/d_min) as the first free-surface panel next to the hull thins, at a fixed
-/// body (measured: docs/validation.md, "Is the low B55 a discretisation error?"). With
+/// body (measured: docs/validation.md, "The waterline junction"). With
 /// `waterline_ramp`, the dipole of each such panel (and of its images) is evaluated with the
 /// strength rising linearly from zero at the waterline edge, χ_j t/t̄ (t the fraction of the way
 /// from that edge to the opposite side, t̄ its area mean, so that the panel's mean strength and far
