@@ -510,21 +510,27 @@ std::array<double, 3> coupled_orders(StructureIntegrator integrator, bool filter
 }
 
 // Observed order in Δt of both schemes on the coupled run (heave radiating, 2-node ringing). Without
-// the free-surface filter the step is the time scheme alone: Verlet is second order (2 ± 0.2), ABM4
-// third (the ramped start-up's O(Δt³) first step; the flow's own O(Δt²) below it here): above 2.7.
-// With the filter at fixed times (the ship path's filter_period) both stay at least second order on
-// the 2-node mode and the VBM (1.8). The filter every 20 steps, the default, is what made the
-// refinement of docs/validation.md's "time-step refinement of the flow" row fail to converge.
+// the free-surface filter: Verlet is second order (2 ± 0.2); ABM4 is third on the ring, the 2-node
+// mode and the VBM (the ramped start-up's O(Δt³) first step): above 2.7. The radiating heave also
+// carries the free surface's own second-order error, which with the consistent waterline junction
+// (docs/theory/rankine.md §5) is no longer below ABM4's here: at least second order, less the
+// scatter of a three-step estimate at these steps (0.2, as for Verlet). With the filter at fixed
+// times (the ship path's filter_period) both stay at least second order on the 2-node mode and the
+// VBM (1.8), Verlet's heave too (1.8 less that scatter: 1.7). The filter every 20 steps, the default,
+// is what made the refinement of docs/validation.md's "time-step refinement of the flow" row fail to
+// converge.
 TEST(ModalShipAbm4, CoupledRunConvergesInTheTimeStep) {
   for (const double p : coupled_orders(StructureIntegrator::verlet, false)) EXPECT_NEAR(p, 2.0, 0.2);
-  for (const double p : coupled_orders(StructureIntegrator::abm4, false)) EXPECT_GT(p, 2.7);
+  const auto abm4_unfiltered = coupled_orders(StructureIntegrator::abm4, false);
+  EXPECT_GT(abm4_unfiltered[0], 1.8);
+  for (std::size_t i = 1; i < 3; ++i) EXPECT_GT(abm4_unfiltered[i], 2.7) << i;
   const auto verlet = coupled_orders(StructureIntegrator::verlet, true);
   const auto abm4 = coupled_orders(StructureIntegrator::abm4, true);
   for (std::size_t i = 1; i < 3; ++i) {
     EXPECT_GT(verlet[i], 1.8) << i;
     EXPECT_GT(abm4[i], 1.8) << i;
   }
-  EXPECT_GT(verlet[0], 1.8);
+  EXPECT_GT(verlet[0], 1.7);
 }
 
 TEST(ModalShip, BadInputIsAnInputError) {
