@@ -310,8 +310,9 @@ def resume_hydroelastic_beam(work):
     env = dict(os.environ, HYDROFLEX_FLUSH_INTERVAL_S="0.02")
     _, killed = resume_and_compare(work, "hydroelastic_beam", HYDROELASTIC_BEAM, "time", 401, at_least=100,
                                    env=env)
-    # Continued from its last checkpoint, not started over: a Newmark step with the beam's fixed
-    # point is slower than a flush interval, so the last checkpoint may lie before the last record.
+    # Continued from its last checkpoint, not started over. Records are flushed at the end of a step
+    # when a flush is due, the checkpoint is taken at the start of one, so the last checkpoint may
+    # lie some steps before the last flushed record (the records after it are marched again).
     with netCDF4.Dataset(os.path.join(killed, "results.nc")) as ds:
         assert 1 <= ds.getncattr("resumed_at_step") < 401, ds.getncattr("resumed_at_step")
 
