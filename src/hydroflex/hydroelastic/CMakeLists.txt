@@ -6,5 +6,5 @@ hydroflex_add_sources(girder_modes.cpp generalized_restoring.cpp modal_ship.cpp 
                       modal_nonlinear_loads.cpp cut_loads.cpp beam_ship.cpp)
 hydroflex_add_test(hydroelastic_test LABELS unit hydroelastic)
 hydroflex_add_test(cut_loads_test LABELS unit hydroelastic)
-hydroflex_add_test(beam_ship_test LABELS unit hydroelastic)
+hydroflex_add_test(beam_ship_test LABELS unit hydroelastic TIMEOUT 600)  # about 290 s under ASan on 2 cores
 hydroflex_add_benchmark(hydroelastic_benchmark)
