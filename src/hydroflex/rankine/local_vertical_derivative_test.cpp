@@ -47,8 +47,7 @@ std::vector<Panel> half_box(double a, double b, double t, int rows) {
 // the middle at d = h/2 … h/512 from the waterline. Known answer 0 (in units of ∂χ/∂z = 1 inside).
 // With the panel value carried up to the waterline the discrete answer is the line vortex of the
 // jump 2χ_j = −h, h/(2πd). With the ramp what is left is the constant panels' error below the top
-// row, O(1/12) of a panel's jump at a panel's distance: bound 0.05 at every d (measured:
-// docs/validation.md).
+// row, O(1/12) of a panel's jump at a panel's distance: bound 0.05 at every d.
 TEST(LocalVerticalDerivative, HarmonicFieldInsideTheBodyGivesNoVerticalVelocityAtTheWaterline) {
   const double a = 1.0, b = 0.5, t = 0.5;
   const int rows = 8;
