@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <vector>
+
 namespace hydroflex::core {
 namespace {
 
@@ -50,6 +52,38 @@ TEST(DenseProduct, InsideAParallelRegionTheProductIsSerial) {
   EXPECT_EQ((y1 - reference).cwiseAbs().maxCoeff(), 0.0);
 }
 
+// The streaming product: a column of the result is the same to the bit formed alone or beside
+// others, on any number of threads (a resumed run of two ships that share one matrix relies on it),
+// and it is the matrix product to round-off.
+TEST(DenseProduct, StreamProductColumnsAreBitwiseIndependentOfTheirCompany) {
+  const int saved = omp_get_max_threads();
+  for (const Eigen::Index rows : {1031, 2053}) {
+    const Eigen::Index cols = kParallelProductEntries / rows + 3;  // just above the threshold
+    const MatrixX a = MatrixX::Random(rows, cols);
+    const MatrixX x = MatrixX::Random(cols, 3);
+    omp_set_num_threads(1);
+    std::vector<VectorX> alone;
+    for (Eigen::Index k = 0; k < 3; ++k) {
+      VectorX y;
+      stream_product(a, VectorX(x.col(k)), y);
+      alone.push_back(y);
+      const VectorX eigen = a * x.col(k);
+      EXPECT_LE((y - eigen).cwiseAbs().maxCoeff(), 1e-12 * eigen.cwiseAbs().maxCoeff());
+    }
+    for (const int threads : {1, 2, 3, 7}) {
+      omp_set_num_threads(threads);
+      MatrixX together;
+      stream_product(a, x, together);
+      ASSERT_EQ(together.rows(), rows);
+      ASSERT_EQ(together.cols(), 3);
+      for (Eigen::Index k = 0; k < 3; ++k)
+        EXPECT_EQ((together.col(k) - alone[static_cast<std::size_t>(k)]).cwiseAbs().maxCoeff(), 0.0)
+            << rows << " rows, " << threads << " threads, column " << k;
+    }
+  }
+  omp_set_num_threads(saved);
+}
+
 // Whichever way the adaptive product chooses (it measures both in its first calls and probes the
 // other every kProbeInterval calls), the result is the serial product; a copy keeps its timings.
 TEST(DenseProduct, AdaptiveProductIsExactOnEveryCall) {
@@ -58,7 +92,8 @@ TEST(DenseProduct, AdaptiveProductIsExactOnEveryCall) {
   const Eigen::Index n = 1100;
   const MatrixX a = MatrixX::Random(n, n);
   const VectorX x = VectorX::Random(n);
-  const VectorX reference = a * x;
+  VectorX reference;
+  stream_product(a, x, reference, 1);
   AdaptiveProduct product;
   for (unsigned call = 0; call < 2 * AdaptiveProduct::kProbeInterval + 3; ++call)
     ASSERT_EQ((product.multiply(a, x) - reference).cwiseAbs().maxCoeff(), 0.0) << "call " << call;
