@@ -1,10 +1,11 @@
 // Issue 13 performance: the seed's Table 1 case 17 on the DTC at full scale
 // (validation/dtc_table1/case_17.yaml: 18 kn, head seas, 41 GWM sections, 18 sensors, split_whipping,
 // 3 cuts) shortened to 80 s of simulated time, run through the case layer as `hydroflex run` runs
-// it, set-up included (hull, sections, modes, the two ships' flows); the slamming tables come from
-// the cases' on-disk cache, filled by a first run outside the timing. Counters: the steps, the wall
-// time per step including the set-up, the bandwidth floor of a step (the dense flow operators of
-// both ships read once, rankine::step_stream_bytes) and the ratio. The run's own summary line
+// it, set-up included (hull, sections, modes, the ship's flow, which the ship without slamming shares); the
+// slamming tables come from the cases' on-disk cache, filled by a first run outside the timing. Counters: the
+// steps, the wall time per step including the set-up, the bandwidth floor of a step (the shared dense flow
+// operator read once for both ships and each ship's wave-pattern responses, rankine::step_stream_bytes) and
+// the ratio. The run's own summary line
 // ("time loop ... x the floor") splits the set-up from the time loop. Skips without the full-scale
 // hull (validation/dtc_table1/make_full_scale_hull.py writes out/dtc_full_scale/).
 #include <benchmark/benchmark.h>
@@ -52,8 +53,9 @@ void BM_Case17FullScale80s(benchmark::State& state) {
   for (auto _ : state) summary = run_case_17(out);
   io::ResultsFile file(out / "results.nc");
   const auto free_surface = static_cast<std::size_t>(file.values("free_surface_panels").at(0));
-  // Two ships (split_whipping), one parity group each (heave, pitch and vertical bending), one wave.
-  const double bytes = 2.0 * rankine::step_stream_bytes(free_surface, 2);
+  // Two ships (split_whipping) sharing one parity group's operator (heave, pitch and vertical
+  // bending), one wave.
+  const double bytes = rankine::step_stream_bytes(free_surface, 2, 2);
   const double floor = core::best_stream_seconds(static_cast<std::size_t>(bytes / 8.0), 5);
   const double per_step = summary.wall_time_s / static_cast<double>(summary.steps);
   state.counters["steps"] = static_cast<double>(summary.steps);

@@ -26,14 +26,16 @@ DenseLu::DenseLu(core::MatrixX matrix) : factors_(std::move(matrix)) {
   HYDROFLEX_VERIFY(info == 0, "dgetrf failed with info = " << info);
 }
 
+// dgetrs without LAPACKE's NaN scan of the N × N factors (checked once, when factorised): for one
+// right-hand side that scan costs as much as the solve.
 void DenseLu::solve_in_place(core::MatrixX& rhs, bool transpose) const {
   const auto n = static_cast<lapack_int>(factors_.rows());
   HYDROFLEX_VERIFY(rhs.rows() == factors_.rows(),
                    "right-hand side of size " << rhs.rows() << " for an LU of size " << n);
   if (n == 0 || rhs.cols() == 0) return;
   const lapack_int info =
-      LAPACKE_dgetrs(LAPACK_COL_MAJOR, transpose ? 'T' : 'N', n, static_cast<lapack_int>(rhs.cols()),
-                     factors_.data(), n, pivots_.data(), rhs.data(), n);
+      LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, transpose ? 'T' : 'N', n, static_cast<lapack_int>(rhs.cols()),
+                          factors_.data(), n, pivots_.data(), rhs.data(), n);
   HYDROFLEX_VERIFY(info == 0, "dgetrs failed with info = " << info);
 }
 
@@ -42,8 +44,8 @@ void DenseLu::solve_in_place(core::VectorX& rhs, bool transpose) const {
   HYDROFLEX_VERIFY(rhs.size() == factors_.rows(),
                    "right-hand side of size " << rhs.size() << " for an LU of size " << n);
   if (n == 0) return;
-  const lapack_int info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, transpose ? 'T' : 'N', n, 1, factors_.data(), n,
-                                         pivots_.data(), rhs.data(), n);
+  const lapack_int info = LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, transpose ? 'T' : 'N', n, 1, factors_.data(),
+                                              n, pivots_.data(), rhs.data(), n);
   HYDROFLEX_VERIFY(info == 0, "dgetrs failed with info = " << info);
 }
 

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -217,8 +218,10 @@ double haskind_exciting_force(RigidDof dof, double damping, double omega, double
 
 struct ParityGroupFlow::Impl {
   WaveRunOptions options;
-  std::unique_ptr<BoundaryProblem> memory;
-  std::unique_ptr<FreeSurfaceMarcher> marcher;
+  /// Shared with a twin (ParityGroupFlow::twin), as is every operator the marcher holds; the
+  /// marcher's state is the flow's own.
+  std::shared_ptr<const BoundaryProblem> memory;
+  std::optional<FreeSurfaceMarcher> marcher;
   std::vector<VectorX> adjoint;         ///< u_j per group dof
   MatrixX pattern_free_surface;         ///< r_p as columns (N_f × P)
   MatrixX pattern_body_force;           ///< w_j·s_p (dofs × P)
@@ -420,8 +423,8 @@ ParityGroupFlow::ParityGroupFlow(const std::vector<Panel>& body_quarter,
       coefficients.col(p) = basis.coefficients_from_values(patterns_values.col(p));
     memory_options.body_normal_patterns = coefficients;
   }
-  m.memory =
-      std::make_unique<BoundaryProblem>(body_quarter, free_surface_quarter, memory_symmetry, memory_options);
+  m.memory = std::make_shared<const BoundaryProblem>(body_quarter, free_surface_quarter, memory_symmetry,
+                                                     memory_options);
   unknowns_ = m.memory->num_body() + m.memory->num_free_surface();
   const SurfaceBasis& body_basis = m.memory->body_basis();
 
@@ -654,7 +657,7 @@ ParityGroupFlow::ParityGroupFlow(const std::vector<Panel>& body_quarter,
     marcher_options.filter_grid =
         StructuredGrid{options.filter_rings, options.filter_sectors, parity.y_plane, parity.x_plane, false};
   }
-  m.marcher = std::make_unique<FreeSurfaceMarcher>(*m.memory, marcher_options);
+  m.marcher.emplace(*m.memory, marcher_options);
   {
     double x_min = 1e300, x_max = -1e300;
     for (const auto& p : body_quarter) {
@@ -686,6 +689,20 @@ ParityGroupFlow::ParityGroupFlow(const std::vector<Panel>& body_quarter,
 }
 
 ParityGroupFlow::~ParityGroupFlow() = default;
+
+ParityGroupFlow::ParityGroupFlow(const ParityGroupFlow& other)
+    : impl_(std::make_unique<Impl>(*other.impl_)),
+      modes_(other.modes_),
+      num_moving_(other.num_moving_),
+      added_mass_infinite_(other.added_mass_infinite_),
+      local_damping_(other.local_damping_),
+      local_restoring_(other.local_restoring_),
+      steady_force_(other.steady_force_),
+      unknowns_(other.unknowns_) {}
+
+std::unique_ptr<ParityGroupFlow> ParityGroupFlow::twin() const {
+  return std::unique_ptr<ParityGroupFlow>(new ParityGroupFlow(*this));
+}
 
 void ParityGroupFlow::start(Eigen::Index frequency) {
   auto& m = *impl_;
@@ -950,6 +967,14 @@ void ParityGroupFlow::commit(Step step) {
 }
 
 const FreeSurfaceState& ParityGroupFlow::free_surface_state() const { return impl_->marcher->state(); }
+
+void ParityGroupFlow::form_normal_derivatives(
+    const std::vector<std::pair<const ParityGroupFlow*, Step*>>& steps) {
+  std::vector<std::pair<const FreeSurfaceMarcher*, FreeSurfaceState*>> states;
+  states.reserve(steps.size());
+  for (const auto& [flow, step] : steps) states.emplace_back(&*flow->impl_->marcher, &step->free_surface);
+  FreeSurfaceMarcher::form_normal_derivatives(states);
+}
 
 void ParityGroupFlow::restore_free_surface(FreeSurfaceState state) {
   impl_->marcher->restore(std::move(state));

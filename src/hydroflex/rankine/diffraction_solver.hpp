@@ -189,8 +189,9 @@ class ParityGroupFlow {
                   DofParity parity, const std::vector<RigidDof>& dofs, const WaveRunOptions& options,
                   bool with_local_flow);
   ~ParityGroupFlow();
-  ParityGroupFlow(const ParityGroupFlow&) = delete;
   ParityGroupFlow& operator=(const ParityGroupFlow&) = delete;
+  /// A flow with this one's set-up shared, not recomputed (ShipFlow::twin).
+  [[nodiscard]] std::unique_ptr<ParityGroupFlow> twin() const;
 
   /// The moving modes, then the load-only modes (`load_modes`: their generalised force is computed, they
   /// do not move, e.g. the hinge modes of the sectional loads); num_moving() of them move.
@@ -241,6 +242,9 @@ class ParityGroupFlow {
   /// Pure. Throws core::NumericalError when the free surface has blown up (growth detector).
   [[nodiscard]] Step compute(const VectorX& velocity, const VectorX& displacement = VectorX()) const;
   void commit(Step step);
+  /// The next step's Dirichlet-to-Neumann product of computed steps, each of the flow beside it, in
+  /// one pass over the matrix for twins (FreeSurfaceMarcher::form_normal_derivatives).
+  static void form_normal_derivatives(const std::vector<std::pair<const ParityGroupFlow*, Step*>>& steps);
   /// The committed free-surface state (the checkpoint of a resumable run) and its restore; start()
   /// the same frequency first.
   [[nodiscard]] const FreeSurfaceState& free_surface_state() const;
@@ -266,6 +270,8 @@ class ParityGroupFlow {
  private:
   [[nodiscard]] VectorX force_at(const FreeSurfaceState& state) const;
   [[nodiscard]] VectorX froude_krylov_force_at(double time) const;
+
+  ParityGroupFlow(const ParityGroupFlow& other);  ///< twin()
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

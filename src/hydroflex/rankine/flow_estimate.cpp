@@ -47,9 +47,9 @@ void add_flow_estimate(core::RunEstimate& estimate, const FlowRunShape& shape, c
                assembly + factorisation + stepping, bytes * static_cast<double>(shape.groups_held));
 }
 
-double step_stream_bytes(std::size_t free_surface_unknowns, std::size_t wave_patterns) {
+double step_stream_bytes(std::size_t free_surface_unknowns, std::size_t wave_patterns, std::size_t ships) {
   const auto nf = static_cast<double>(free_surface_unknowns);
-  return 8.0 * nf * (nf + static_cast<double>(wave_patterns));
+  return 8.0 * nf * (nf + static_cast<double>(ships) * static_cast<double>(wave_patterns));
 }
 
 void add_nonlinear_load_estimate(core::RunEstimate& estimate, std::size_t hull_panels, double evaluations) {

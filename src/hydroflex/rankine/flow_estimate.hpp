@@ -34,8 +34,13 @@ struct FlowRunShape {
 /// Bytes one parity group's flow must read from memory per time step at least, the bandwidth floor
 /// of a step (docs/performance.md): the N_f × N_f Dirichlet-to-Neumann matrix of the free surface
 /// and the N_f free-surface response of every wave pattern (two per frequency or sea component).
-/// The sparse advection and the body's vectors are left out (O(N_f) each).
-[[nodiscard]] double step_stream_bytes(std::size_t free_surface_unknowns, std::size_t wave_patterns);
+/// Left out: the body's vectors, and at forward speed the two sparse solves with the factorised
+/// advection steps (on a ship's free surface a few hundred entries per row, with the ∇⁴ of the
+/// hyperviscosity: about half the matrix's own read at 3 200 panels).
+/// `ships`: flows that share the one Dirichlet-to-Neumann matrix (rankine::ShipFlow::twin) and read it
+/// once per step for all (ShipFlow::form_normal_derivatives), each its own wave-pattern responses.
+[[nodiscard]] double step_stream_bytes(std::size_t free_surface_unknowns, std::size_t wave_patterns,
+                                       std::size_t ships = 1);
 
 /// Adds the set-up and the time stepping of `shape` to `estimate`, labelled `what`.
 void add_flow_estimate(core::RunEstimate& estimate, const FlowRunShape& shape, const std::string& what);

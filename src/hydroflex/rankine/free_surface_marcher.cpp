@@ -7,6 +7,8 @@
 #include <Eigen/SparseLU>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "hydroflex/core/dense_product.hpp"
 #include "hydroflex/core/error.hpp"
@@ -36,11 +38,12 @@ double power_iteration(Eigen::Index nf, int iterations, Apply&& apply) {
 
 }  // namespace
 
-/// The two Crank–Nicolson advection steps of the forward-speed scheme.
+/// The two Crank–Nicolson advection steps of the forward-speed scheme. Their right-hand operators
+/// are 2 − left: (1 − νΔt) + ½ΔtA = 2 − [(1 + νΔt) − ½ΔtA] and 1 + ½ΔtA = 2 − [1 − ½ΔtA], so that
+/// left⁻¹(right x + r) = left⁻¹(2x + r) − x and a step needs no product with A (whose hyperviscosity
+/// part, ∇⁴ from two gradient stencils, has some 270 entries per row).
 struct FreeSurfaceMarcher::SpeedTerms {
   using Sparse = Eigen::SparseMatrix<double>;
-  Sparse kinematic_right;                  ///< (1 − νΔt) + ½ΔtA
-  Sparse dynamic_right;                    ///< 1 + ½ΔtA
   Eigen::SparseLU<Sparse> kinematic_left;  ///< (1 + νΔt) − ½ΔtA
   Eigen::SparseLU<Sparse> dynamic_left;    ///< 1 − ½ΔtA
   VectorX vertical_strain;
@@ -116,8 +119,6 @@ FreeSurfaceMarcher::FreeSurfaceMarcher(const BoundaryProblem& problem, FreeSurfa
     SpeedTerms::Sparse damping(nf, nf);
     damping.reserve(Eigen::VectorXi::Constant(nf, 1));
     for (Eigen::Index i = 0; i < nf; ++i) damping.insert(i, i) = dt * nu_[i];
-    terms->kinematic_right = identity - damping + 0.5 * dt * a;
-    terms->dynamic_right = identity + 0.5 * dt * a;
     const SpeedTerms::Sparse kinematic_left = identity + damping - 0.5 * dt * a;
     const SpeedTerms::Sparse dynamic_left = identity - 0.5 * dt * a;
     const auto factorise = [dt](Eigen::SparseLU<SpeedTerms::Sparse>& lu, const SpeedTerms::Sparse& matrix) {
@@ -144,6 +145,7 @@ void FreeSurfaceMarcher::restore(FreeSurfaceState state) {
                            fmt::format("expected a free-surface state of {} panels, found {}: run without "
                                        "--resume to start over",
                                        nu_.size(), state.elevation.size()));
+  state.potential_normal_derivative = normal_derivative(state.potential);
   state_ = std::move(state);
 }
 
@@ -162,6 +164,7 @@ void FreeSurfaceMarcher::initialize(const VectorX& elevation, const VectorX& pot
     state_.previous_potential = potential + 0.5 * options_.gravity * options_.time_step * elevation;
   }
   state_.step = 0;
+  state_.potential_normal_derivative = normal_derivative(state_.potential);
 }
 
 FreeSurfaceState FreeSurfaceMarcher::compute() const { return compute(VectorX(), VectorX()); }
@@ -178,6 +181,46 @@ FreeSurfaceState FreeSurfaceMarcher::compute(const VectorX& normal_velocity_sour
 VectorX FreeSurfaceMarcher::normal_derivative(const VectorX& potential) const {
   return options_.explicit_operator ? operator_product_.multiply(*operator_, potential)
                                     : problem_->solve(VectorX(), potential).free_surface_normal;
+}
+
+VectorX FreeSurfaceMarcher::normal_derivative_of(const FreeSurfaceState& state) const {
+  if (state.potential_normal_derivative.size() == state.potential.size() && state.potential.size() > 0)
+    return state.potential_normal_derivative;
+  return normal_derivative(state.potential);
+}
+
+void FreeSurfaceMarcher::form_normal_derivatives(
+    const std::vector<std::pair<const FreeSurfaceMarcher*, FreeSurfaceState*>>& states) {
+  std::vector<bool> done(states.size(), false);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (done[i]) continue;
+    const FreeSurfaceMarcher& marcher = *states[i].first;
+    std::vector<std::size_t> together{i};
+    if (marcher.options_.explicit_operator) {
+      for (std::size_t j = i + 1; j < states.size(); ++j) {
+        if (!done[j] && states[j].first->options_.explicit_operator &&
+            states[j].first->operator_ == marcher.operator_) {
+          together.push_back(j);
+        }
+      }
+    }
+    if (together.size() == 1) {
+      states[i].second->potential_normal_derivative = marcher.normal_derivative(states[i].second->potential);
+      done[i] = true;
+      continue;
+    }
+    MatrixX potentials(marcher.operator_->cols(), static_cast<Eigen::Index>(together.size()));
+    for (std::size_t c = 0; c < together.size(); ++c) {
+      const VectorX& psi = states[together[c]].second->potential;
+      HYDROFLEX_VERIFY(psi.size() == potentials.rows(), "free-surface state of " << psi.size() << " panels");
+      potentials.col(static_cast<Eigen::Index>(c)) = psi;
+    }
+    const MatrixX products = marcher.operator_product_.multiply(*marcher.operator_, potentials);
+    for (std::size_t c = 0; c < together.size(); ++c) {
+      states[together[c]].second->potential_normal_derivative = products.col(static_cast<Eigen::Index>(c));
+      done[together[c]] = true;
+    }
+  }
 }
 
 FreeSurfaceGrowth FreeSurfaceMarcher::unfiltered_growth(int steps) const {
@@ -229,7 +272,7 @@ FreeSurfaceState FreeSurfaceMarcher::advance(const FreeSurfaceState& from,
                                              const VectorX& dynamic_source, bool filter) const {
   const double dt = options_.time_step;
   const double g = options_.gravity;
-  VectorX psi_z = normal_derivative(from.potential);
+  VectorX psi_z = normal_derivative_of(from);
   if (normal_velocity_source.size() > 0) {
     HYDROFLEX_VERIFY(normal_velocity_source.size() == psi_z.size(),
                      "free-surface source of size " << normal_velocity_source.size());
@@ -243,11 +286,12 @@ FreeSurfaceState FreeSurfaceMarcher::advance(const FreeSurfaceState& from,
   if (speed_) {
     VectorX kinematic = psi_z + (nu_.array().square() / g * from.potential.array()).matrix();
     if (speed_->vertical_strain.size() > 0) kinematic += speed_->vertical_strain.cwiseProduct(from.elevation);
-    const VectorX rhs_zeta = speed_->kinematic_right * from.elevation + dt * kinematic;
-    next.elevation = speed_->kinematic_left.solve(rhs_zeta);
-    VectorX rhs_psi = speed_->dynamic_right * from.potential - g * dt * next.elevation;
+    // left⁻¹(right ζ + Δt k) = left⁻¹(2ζ + Δt k) − ζ (SpeedTerms).
+    const VectorX rhs_zeta = 2.0 * from.elevation + dt * kinematic;
+    next.elevation = VectorX(speed_->kinematic_left.solve(rhs_zeta)) - from.elevation;
+    VectorX rhs_psi = 2.0 * from.potential - g * dt * next.elevation;
     if (dynamic_source.size() > 0) rhs_psi += dt * dynamic_source;
-    next.potential = speed_->dynamic_left.solve(rhs_psi);
+    next.potential = VectorX(speed_->dynamic_left.solve(rhs_psi)) - from.potential;
   } else {
     next.elevation = ((1.0 - dt * nu_.array()) * from.elevation.array() +
                       dt * (psi_z.array() + nu_.array().square() / g * from.potential.array())) /
@@ -278,6 +322,8 @@ void FreeSurfaceMarcher::commit(FreeSurfaceState state) {
         "rankine: free-surface elevation is not finite at step " + std::to_string(state.step) +
         " (t = " + std::to_string(static_cast<double>(state.step) * options_.time_step) + " s)");
   }
+  if (state.potential_normal_derivative.size() != state.potential.size())
+    state.potential_normal_derivative = normal_derivative(state.potential);
   state_ = std::move(state);
 }
 

@@ -90,6 +90,10 @@ struct FreeSurfaceState {
   VectorX potential;
   VectorX previous_potential;  ///< ψ at t_{n−½} (ψ at t_n ≈ the mean of the two)
   long long step = 0;
+  /// ψ_z of `potential` by the Dirichlet-to-Neumann map (body data zero), the next step's first
+  /// product: formed once per step, when the state is committed (or before, for several states at
+  /// once: FreeSurfaceMarcher::form_normal_derivatives), not in every compute(); empty: not formed.
+  VectorX potential_normal_derivative;
 };
 
 /// The result of FreeSurfaceMarcher::unfiltered_growth().
@@ -121,8 +125,13 @@ class FreeSurfaceMarcher {
   /// incident-wave interaction −∇Φ·∇φ_I of the double-body linearisation at t_{n+½}.
   [[nodiscard]] FreeSurfaceState compute(const VectorX& normal_velocity_source,
                                          const VectorX& dynamic_source) const;
-  /// Accept a computed step.
+  /// Accept a computed step (and form its potential_normal_derivative unless it has one).
   void commit(FreeSurfaceState state);
+  /// Form FreeSurfaceState::potential_normal_derivative of computed states, each of the marcher beside
+  /// it: in one pass over the Dirichlet-to-Neumann matrix for the states of marchers that share it
+  /// (twins: ParityGroupFlow::twin), one by one otherwise. Pure but for the states.
+  static void form_normal_derivatives(
+      const std::vector<std::pair<const FreeSurfaceMarcher*, FreeSurfaceState*>>& states);
   /// Continue from a committed state of this marcher (a checkpoint): throws core::InputError
   /// (key "checkpoint") when its sizes do not fit the free surface.
   void restore(FreeSurfaceState state);
@@ -149,6 +158,8 @@ class FreeSurfaceMarcher {
   core::AdaptiveProduct operator_product_;   ///< its per-step product, serial or threaded
   /// ψ_z of the free-surface data ψ (body data zero): the Dirichlet-to-Neumann map.
   [[nodiscard]] VectorX normal_derivative(const VectorX& potential) const;
+  /// ψ_z of state.potential: its potential_normal_derivative when formed, else the product.
+  [[nodiscard]] VectorX normal_derivative_of(const FreeSurfaceState& state) const;
   /// One step from `from` with the given sources; `filter`: apply the low-pass filter when due.
   [[nodiscard]] FreeSurfaceState advance(const FreeSurfaceState& from, const VectorX& normal_velocity_source,
                                          const VectorX& dynamic_source, bool filter) const;

@@ -77,6 +77,40 @@ ShipFlow::ShipFlow(const std::vector<Panel>& body_part, const std::vector<Panel>
 
 ShipFlow::~ShipFlow() = default;
 
+ShipFlow::ShipFlow(const ShipFlow& other)
+    : modes_(other.modes_),
+      load_modes_(other.load_modes_),
+      load_members_(other.load_members_),
+      time_step_(other.time_step_),
+      groups_(other.groups_),
+      added_mass_infinite_(other.added_mass_infinite_),
+      local_damping_(other.local_damping_),
+      local_restoring_(other.local_restoring_),
+      load_added_mass_infinite_(other.load_added_mass_infinite_),
+      load_local_damping_(other.load_local_damping_),
+      load_local_restoring_(other.load_local_restoring_),
+      steady_force_(other.steady_force_),
+      load_steady_force_(other.load_steady_force_) {
+  flows_.reserve(other.flows_.size());
+  for (const auto& flow : other.flows_) flows_.push_back(flow->twin());
+}
+
+void ShipFlow::form_normal_derivatives(const std::vector<std::pair<const ShipFlow*, Step*>>& steps) {
+  if (steps.empty()) return;
+  const std::size_t groups = steps.front().first->flows_.size();
+  for (std::size_t g = 0; g < groups; ++g) {
+    std::vector<std::pair<const ParityGroupFlow*, ParityGroupFlow::Step*>> of_group;
+    for (const auto& [flow, step] : steps) {
+      HYDROFLEX_VERIFY(flow->flows_.size() == groups && step->groups.size() == groups,
+                       "steps of flows with other parity groups");
+      of_group.emplace_back(flow->flows_[g].get(), &step->groups[g]);
+    }
+    ParityGroupFlow::form_normal_derivatives(of_group);
+  }
+}
+
+std::unique_ptr<ShipFlow> ShipFlow::twin() const { return std::unique_ptr<ShipFlow>(new ShipFlow(*this)); }
+
 void ShipFlow::start(Eigen::Index frequency) {
   for (auto& flow : flows_) flow->start(frequency);
 }
@@ -222,6 +256,27 @@ double ShipFlow::setup_seconds() const {
   double s = 0.0;
   for (const auto& flow : flows_) s += flow->setup_seconds();
   return s;
+}
+
+std::unique_ptr<ShipFlow> make_ship_flow(const std::vector<Panel>& body_part,
+                                         const std::vector<Panel>& free_surface_part,
+                                         std::vector<BodyMode> modes, const WaveRunOptions& options,
+                                         bool with_local_flow, std::vector<BodyMode> load_modes,
+                                         const ShipFlow* set_up) {
+  if (set_up == nullptr) {
+    return std::make_unique<ShipFlow>(body_part, free_surface_part, std::move(modes), options,
+                                      with_local_flow, std::move(load_modes));
+  }
+  const auto same_names = [](const std::vector<BodyMode>& a, const std::vector<BodyMode>& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                      [](const BodyMode& x, const BodyMode& y) { return x.name() == y.name(); });
+  };
+  HYDROFLEX_VERIFY(same_names(set_up->modes(), modes) && same_names(set_up->load_modes(), load_modes),
+                   "a twin flow for other modes");
+  HYDROFLEX_VERIFY(
+      std::abs(options.time_step - set_up->time_step()) <= 1e-12 * options.time_step,
+      "a twin flow for the time step " << set_up->time_step() << " s, not " << options.time_step);
+  return set_up->twin();
 }
 
 }  // namespace hydroflex::rankine

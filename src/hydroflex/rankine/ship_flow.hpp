@@ -35,8 +35,15 @@ class ShipFlow {
            std::vector<BodyMode> modes, const WaveRunOptions& options, bool with_local_flow = true,
            std::vector<BodyMode> load_modes = {});
   ~ShipFlow();
-  ShipFlow(const ShipFlow&) = delete;
   ShipFlow& operator=(const ShipFlow&) = delete;
+
+  /// A second flow of the same body, modes and options whose set-up is this one's, shared and not
+  /// recomputed: the LU and Dirichlet-to-Neumann matrix of every parity group, the factorised
+  /// advection steps, the wave patterns and the local-flow data (read-only after construction, so
+  /// the two may be computed on two threads at once). Its state starts as a copy of this one's
+  /// and is stepped independently (`split_whipping`: the same ship without slamming). The shared
+  /// data is reference-counted: either flow may be destroyed first.
+  [[nodiscard]] std::unique_ptr<ShipFlow> twin() const;
 
   [[nodiscard]] const std::vector<BodyMode>& modes() const { return modes_; }
   [[nodiscard]] Eigen::Index num_modes() const { return static_cast<Eigen::Index>(modes_.size()); }
@@ -84,6 +91,10 @@ class ShipFlow {
   /// q̇ and q of every mode at t_{n+½} (empty velocity: fixed body; empty displacement: 0). Pure.
   [[nodiscard]] Step compute(const VectorX& velocity, const VectorX& displacement = VectorX()) const;
   void commit(Step step);
+  /// Form the next step's Dirichlet-to-Neumann product of computed steps (each of the flow beside it)
+  /// before they are committed: for twins (twin()) in one pass over each group's matrix for all of
+  /// them, half the memory traffic of two commits. Optional: commit() forms what is missing.
+  static void form_normal_derivatives(const std::vector<std::pair<const ShipFlow*, Step*>>& steps);
   /// The committed state (every group's free surface and step) appended to `out`, and its restore
   /// after start() of the same frequency (core::InputError "checkpoint" when it does not fit).
   void append_state(core::StateWriter& out) const;
@@ -102,10 +113,12 @@ class ShipFlow {
   [[nodiscard]] const VectorX& steady_force() const { return steady_force_; }
   [[nodiscard]] const VectorX& load_steady_force() const { return load_steady_force_; }
   [[nodiscard]] double stable_time_step() const;
+  [[nodiscard]] double time_step() const { return time_step_; }
   [[nodiscard]] long long unknowns() const;
   [[nodiscard]] double setup_seconds() const;
 
  private:
+  ShipFlow(const ShipFlow& other);  ///< twin()
   void gather(const std::vector<VectorX>& per_group, VectorX& moving, VectorX& loads) const;
   /// A per-group quantity at t_n gathered over the moving modes (or the load modes).
   [[nodiscard]] VectorX gathered(VectorX (ParityGroupFlow::*per_group)() const, bool of_loads) const;
@@ -125,5 +138,15 @@ class ShipFlow {
   VectorX steady_force_;
   VectorX load_steady_force_;
 };
+
+/// A ShipFlow of these arguments (its constructor's), or, when `set_up` is not null, set_up's
+/// twin (ShipFlow::twin): the set-up of another ship of the same body, modes and options, reused
+/// (its mode and load-mode names are checked against these).
+[[nodiscard]] std::unique_ptr<ShipFlow> make_ship_flow(const std::vector<Panel>& body_part,
+                                                       const std::vector<Panel>& free_surface_part,
+                                                       std::vector<BodyMode> modes,
+                                                       const WaveRunOptions& options, bool with_local_flow,
+                                                       std::vector<BodyMode> load_modes,
+                                                       const ShipFlow* set_up);
 
 }  // namespace hydroflex::rankine
