@@ -408,18 +408,18 @@ class HydroelasticRun final : public PreparedRun {
           context,
           {start, flow, shift, cuts, beam, options, omega, sea, beam_options.coupling_iterations,
            beam_options.coupling_tolerance, false},
-          [&] {
+          [&](const rankine::ShipFlow* shared_flow) {
             return std::make_unique<hydroelastic::BeamShip>(flow.setup.body, flow.setup.free_surface, options,
-                                                            beam, dry, beam_options);
+                                                            beam, dry, beam_options, shared_flow);
           });
     }
     return drive<hydroelastic::ModalShip>(
         context,
         {start, flow, shift, cuts, beam, options, omega, sea, ship_options.coupling_iterations,
          ship_options.coupling_tolerance, ship_options.integrator == hydroelastic::StructureIntegrator::abm4},
-        [&] {
+        [&](const rankine::ShipFlow* shared_flow) {
           return std::make_unique<hydroelastic::ModalShip>(flow.setup.body, flow.setup.free_surface, options,
-                                                           beam, dry, ship_options);
+                                                           beam, dry, ship_options, shared_flow);
         });
   }
 
@@ -441,7 +441,7 @@ class HydroelasticRun final : public PreparedRun {
   /// The run of one kind of ship (hydroelastic::ModalShip or BeamShip) made by `make_ship`.
   template <class Ship>
   core::RunSummary drive(const RunContext& context, const RunSetup& setup,
-                         const std::function<std::unique_ptr<Ship>()>& make_ship) {
+                         const std::function<std::unique_ptr<Ship>(const rankine::ShipFlow*)>& make_ship) {
     constexpr bool kModalModel = std::is_same_v<Ship, hydroelastic::ModalShip>;
     const auto start = setup.start;
     const PlacedHullFlow& flow = setup.flow;
@@ -456,7 +456,7 @@ class HydroelasticRun final : public PreparedRun {
     const bool has_waves = input_.waves || sea;
     std::unique_ptr<Ship> ship;
     try {
-      ship = make_ship();
+      ship = make_ship(nullptr);
     } catch (const core::InputError& e) {
       throw_on_case_keys(e, input_.case_file);
     }
@@ -491,7 +491,8 @@ class HydroelasticRun final : public PreparedRun {
       spdlog::info(
           "slamming: {} sections, tables {} computed, {} loaded from the cache, {} shared ({:.2f} s)",
           slam->sections().num_sections(), pre.computed, pre.loaded, pre.shared, pre.seconds);
-      if (input_.split_whipping) unslammed = make_ship();
+      // The same flow set-up (LU, Dirichlet-to-Neumann matrix, advection factors), shared.
+      if (input_.split_whipping) unslammed = make_ship(&ship->flow());
     }
     use_nonlinear<Ship>(flow, {ship.get(), unslammed.get()}, has_waves ? &ramped_wave : nullptr);
     const auto steps = run_steps(flow);
@@ -968,13 +969,14 @@ class HydroelasticRun final : public PreparedRun {
     summary.notes.push_back(fmt::format("time step {:.4g} s, {} steps; flow setup {:.2f} s",
                                         options.time_step, steps, ship->flow().setup_seconds()));
     if (steps >= first_step) {
-      // The bandwidth floor of a step: one read of the dense flow operators of every ship's parity
-      // groups (rankine::step_stream_bytes), timed on this machine now.
-      const double ships = unslammed ? 2.0 : 1.0;
+      // The bandwidth floor of a step: one read of the dense flow operators of every parity group
+      // (rankine::step_stream_bytes; the ship without slamming shares the ship's), timed on this
+      // machine now.
       const double bytes =
-          ships * static_cast<double>(ship->flow().groups().size()) *
+          static_cast<double>(ship->flow().groups().size()) *
           rankine::step_stream_bytes(flow.setup.free_surface.size(),
-                                     2 * (options.frequencies.size() + options.components.size()));
+                                     2 * (options.frequencies.size() + options.components.size()),
+                                     unslammed ? 2 : 1);
       const double floor = core::best_stream_seconds(static_cast<std::size_t>(bytes / 8.0), 5);
       const double per_step = loop_seconds / static_cast<double>(steps + 1 - first_step);
       summary.notes.push_back(fmt::format(
@@ -1007,18 +1009,19 @@ class HydroelasticRun final : public PreparedRun {
   }
 
   /// The flow's cost model for the steps of the run (the ship, and the ship without slamming of
-  /// `split_whipping`, each with its operators), the GWM tables, and the nonlinear loads.
+  /// `split_whipping`, which shares the ship's flow set-up), the GWM tables, and the nonlinear loads.
   [[nodiscard]] std::optional<core::RunEstimate> estimate() const override {
     const PlacedHullFlow flow = place_hull_flow(input_.rankine, false);
     const bool twin = input_.split_whipping && input_.slamming && input_.slamming->active();
-    const double ships = twin ? 2.0 : 1.0;
     rankine::FlowRunShape shape;
     shape.body_unknowns = flow.setup.body.size();
     shape.free_surface_unknowns = flow.setup.free_surface.size();
-    shape.groups = twin ? 2 : 1;  // each ship assembles and factorises its own flow
-    shape.groups_held = shape.groups;
+    shape.groups = 1;  // the ship without slamming shares the ship's set-up (rankine::ShipFlow::twin)
+    shape.groups_held = 1;
     // `model: beam`: a flow step per fixed-point iteration, about 3 per step (docs/validation.md).
-    shape.steps = ships * static_cast<double>(run_steps(flow)) * (input_.beam_model ? 3.0 : 1.0);
+    // The ship without slamming reads the shared operator in the same pass as the ship
+    // (rankine::ShipFlow::form_normal_derivatives): one pass per step for both.
+    shape.steps = static_cast<double>(run_steps(flow)) * (input_.beam_model ? 3.0 : 1.0);
     core::RunEstimate e;
     rankine::add_flow_estimate(e, shape, twin ? "ship and ship without slamming" : "ship");
     if (input_.slamming && input_.slamming->active()) {
@@ -1111,9 +1114,8 @@ class HydroelasticRun final : public PreparedRun {
                         input_.rankine.water.gravity, "hydroelastic");
       lines.push_back(sea.describe());
     }
-    // The dense operators of one parity group; twice with split_whipping.
-    const double bytes = rankine::flow_operator_bytes(setup.body.size(), setup.free_surface.size()) *
-                         (input_.split_whipping ? 2.0 : 1.0);
+    // The dense operators of one parity group (shared by the two ships of split_whipping).
+    const double bytes = rankine::flow_operator_bytes(setup.body.size(), setup.free_surface.size());
     lines.push_back(fmt::format("memory: about {:.3g} GB for the flow operators", bytes / 1e9));
     return lines;
   }

@@ -199,7 +199,7 @@ std::vector<rankine::BodyMode> nodal_body_modes(const structure::TimoshenkoBeam&
 BeamShip::BeamShip(const std::vector<rankine::Panel>& body_half,
                    const std::vector<rankine::Panel>& free_surface_half, const rankine::WaveRunOptions& flow,
                    const structure::TimoshenkoBeam& beam, const structure::DryModes& dry_modes,
-                   BeamShipOptions options)
+                   BeamShipOptions options, const rankine::ShipFlow* shared_flow)
     : beam_(&beam),
       options_(std::move(options)),
       density_(flow.density),
@@ -364,8 +364,8 @@ BeamShip::BeamShip(const std::vector<rankine::Panel>& body_half,
   cut_rows_.restoring =
       generalized_restoring(body_half, cut_modes_, nodal, masses, flow.density, flow.gravity);
   cut_rows_.inertia = cut_inertia_rows(beam, options_.cuts_x, selection_);
-  flow_ = std::make_unique<rankine::ShipFlow>(body_half, free_surface_half, std::move(nodal), flow, true,
-                                              cut_modes_);
+  flow_ = rankine::make_ship_flow(body_half, free_surface_half, std::move(nodal), flow, true, cut_modes_,
+                                  shared_flow);
 
   MatrixX local_damping = flow_->local_damping();
   if (options_.antisymmetric_elastic_local_damping && local_damping.size() > 0 &&
@@ -634,7 +634,12 @@ double BeamShip::vertical_bending_moment(const VectorX& u, std::size_t cut_node)
 BeamShipPairStep compute_ship_pair(const BeamShip& first, const ModalLoad& first_load,
                                    const BeamShip* second) {
   BeamShipPairStep pair{first.compute(first_load), std::nullopt};
-  if (second != nullptr) pair.second.emplace(second->compute());
+  if (second != nullptr) {
+    pair.second.emplace(second->compute());
+    // The next step's free-surface product of both ships, in one pass when they are twins.
+    rankine::ShipFlow::form_normal_derivatives(
+        {{&first.flow(), &pair.first.flow}, {&second->flow(), &pair.second->flow}});
+  }
   return pair;
 }
 

@@ -73,10 +73,12 @@ class BeamShip {
  public:
   /// As ModalShip's constructor; `dry_modes` give the output modes (the beam's, as for ModalShip).
   /// Throws core::InputError for an unknown setting, a beam that does not cover the wetted hull
-  /// (key "structure.beam"), or a flow that is not the half-body ship path.
+  /// (key "structure.beam"), or a flow that is not the half-body ship path. `shared_flow`: as for
+  /// ModalShip.
   BeamShip(const std::vector<rankine::Panel>& body_half, const std::vector<rankine::Panel>& free_surface_half,
            const rankine::WaveRunOptions& flow, const structure::TimoshenkoBeam& beam,
-           const structure::DryModes& dry_modes, BeamShipOptions options);
+           const structure::DryModes& dry_modes, BeamShipOptions options,
+           const rankine::ShipFlow* shared_flow = nullptr);
   ~BeamShip();
   BeamShip(const BeamShip&) = delete;
   BeamShip& operator=(const BeamShip&) = delete;

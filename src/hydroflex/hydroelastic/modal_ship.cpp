@@ -51,7 +51,8 @@ std::vector<MassPoint> beam_mass_points(const structure::TimoshenkoBeam& beam) {
 ModalShip::ModalShip(const std::vector<rankine::Panel>& body_half,
                      const std::vector<rankine::Panel>& free_surface_half,
                      const rankine::WaveRunOptions& flow, const structure::TimoshenkoBeam& beam,
-                     const structure::DryModes& dry_modes, ModalShipOptions options)
+                     const structure::DryModes& dry_modes, ModalShipOptions options,
+                     const rankine::ShipFlow* shared_flow)
     : beam_(&beam),
       options_(std::move(options)),
       density_(flow.density),
@@ -116,8 +117,8 @@ ModalShip::ModalShip(const std::vector<rankine::Panel>& body_half,
       generalized_restoring(body_half, cut_modes_, modes, beam_mass_points(beam), flow.density, flow.gravity);
   cut_inertia_ = cut_inertia_rows(beam, options_.cuts_x, shapes_);
   cut_rows_ = {cut_restoring_, cut_inertia_};
-  flow_ = std::make_unique<rankine::ShipFlow>(body_half, free_surface_half, std::move(modes), flow, true,
-                                              cut_modes_);
+  flow_ = rankine::make_ship_flow(body_half, free_surface_half, std::move(modes), flow, true, cut_modes_,
+                                  shared_flow);
   const MatrixX lhs = mass_ + flow_->added_mass_infinite();
   // The constant matrices of the step, formed once.
   total_stiffness_ = stiffness_ + restoring_ + flow_->local_restoring() + springs_;
@@ -199,10 +200,12 @@ ModalShip::ModalShip(const std::vector<rankine::Panel>& body_half,
               "retain fewer modes",
               2.0 / highest, highest / (2.0 * core::kPi), time_step_));
     } else if (highest * time_step_ > 2.0 * core::kPi / 20.0) {
+      const double wdt = highest * time_step_;
       core::warn(
           "hydroelastic: {:.3g} steps per period of the highest mode ({:.4g} Hz wet): its period is off by "
-          "more than 4 % (the Verlet error (omega dt)^2/24); take at most {:.4g} s",
-          2.0 * core::kPi / (highest * time_step_), highest / (2.0 * core::kPi),
+          "{:.2g} % (the Verlet error (omega dt)^2/24, 0.41 % at 20 steps per period); 20 steps need at most "
+          "{:.4g} s",
+          2.0 * core::kPi / wdt, highest / (2.0 * core::kPi), 100.0 * wdt * wdt / 24.0,
           2.0 * core::kPi / (20.0 * highest));
     }
   }
@@ -496,6 +499,9 @@ ShipPairStep compute_ship_pair(const ModalShip& first, const ModalLoad& first_lo
   }
   if (failed_a) std::rethrow_exception(failed_a);
   if (failed_b) std::rethrow_exception(failed_b);
+  // The next step's free-surface product of both ships, in one pass over the shared matrix when
+  // they are twins (ShipFlow::twin): half the memory traffic of forming it in each commit.
+  if (b) rankine::ShipFlow::form_normal_derivatives({{&first.flow(), &a->flow}, {&second->flow(), &b->flow}});
   return {std::move(*a), std::move(b)};
 }
 

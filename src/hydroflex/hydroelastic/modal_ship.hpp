@@ -117,11 +117,14 @@ class ModalShip {
  public:
   /// `body_half`, `free_surface_half`: the ship path's half meshes (rankine::ship_mesh) in the frame
   /// of the beam (origin at the reference point); `flow` their wave-run settings (half body).
-  /// Throws core::InputError for an unknown setting (keys of the hydroelastic case).
+  /// Throws core::InputError for an unknown setting (keys of the hydroelastic case). `shared_flow`
+  /// (optional): the flow of another ship made with the same arguments, whose set-up this ship's
+  /// flow shares instead of repeating it (rankine::ShipFlow::twin; `split_whipping`'s ship
+  /// without slamming); it must not have been started.
   ModalShip(const std::vector<rankine::Panel>& body_half,
             const std::vector<rankine::Panel>& free_surface_half, const rankine::WaveRunOptions& flow,
             const structure::TimoshenkoBeam& beam, const structure::DryModes& dry_modes,
-            ModalShipOptions options);
+            ModalShipOptions options, const rankine::ShipFlow* shared_flow = nullptr);
   ~ModalShip();
   ModalShip(const ModalShip&) = delete;
   ModalShip& operator=(const ModalShip&) = delete;
@@ -257,8 +260,10 @@ class ModalShip {
 /// The steps of two independent ships computed at once (`split_whipping`: the ship with slamming
 /// and the same ship without): ModalShip::compute() of each, on two OpenMP threads when the run has
 /// them and the flow is large enough to pay for it (1 500 memory unknowns; their inner loops then
-/// run on one thread each; the results are those of the calls made one after the other). `second` may be
-/// null. Rethrows the first ship's exception, then the second's.
+/// run on one thread each; the results are those of the calls made one after the other, but for the
+/// round-off of the next step's free-surface product, formed for both at once:
+/// rankine::ShipFlow::form_normal_derivatives). `second` may be null. Rethrows the first ship's
+/// exception, then the second's.
 struct ShipPairStep {
   ModalShip::Step first;
   std::optional<ModalShip::Step> second;
