@@ -15,7 +15,7 @@ dofs: [heave, pitch]
 panels: {stations: 60, girth: 14}
 free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,
                panels_per_length: 40, num_side: 32, filter_period: 0.38}
-time: {time_step: 0.019, duration: 92}   # ramp 3 + 6 encounter periods of 10.145 s
+time: {time_step: 0.038, duration: 92}   # ramp 3 + 6 encounter periods of 10.145 s
 structure:
   model: modes
   beam:

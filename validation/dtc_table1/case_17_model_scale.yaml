@@ -14,7 +14,7 @@ dofs: [heave, pitch]
 panels: {stations: 60, girth: 14}
 free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0, panels_per_length: 40,
   num_side: 32, filter_period: 0.049302}
-time: {time_step: 0.0024651, duration: 13.104}
+time: {time_step: 0.0049302, duration: 13.104}
 structure:
   model: modes
   beam:

@@ -35,15 +35,22 @@ TIME_STEP = 0.019              # s: 20 steps per period of the 4-node mode (2.54
 # The free-surface low-pass filter every 0.38 s (20 steps of 0.019 s) as a time, so that a time-step
 # refinement keeps its dissipation per second (docs/validation.md, "Table 1 on the DTC").
 FILTER_PERIOD = 20 * TIME_STEP
+# The six Table 1 cases step at twice TIME_STEP: on their mesh the whipping, the wave VBM and the
+# slamming loads at 0.038 s are those at 0.019 s within the slam-to-slam scatter (docs/validation.md,
+# "Table 1 on the DTC", the time-step check of case 17), and 80 s of case 17 then run within the
+# 2-minute target (docs/performance.md). The 2-node ring has 60 steps per wet period.
+TABLE1_TIME_STEP = 2 * TIME_STEP
 SENSOR_SIZE = [2.6, 2.6]       # m: force panels (the 6750 TEU example's 0.04 m at 1:65)
 # The flow mesh and basis flow of the six Table 1 cases: Neumann-Kelvin at 40 free-surface panels per
 # L, the configuration that converges in the wave VBM and the slamming loads (docs/validation.md,
 # "Why the 60-per-L run fell, and what converges"). The double body stagnates behind the DTC's
 # transom and cannot be refined past 40 per L there without a transom condition.
-TABLE1_MESH = {"basis_flow": "uniform", "stations": 60, "girth": 14, "panels_per_length": 40, "num_side": 32}
+TABLE1_MESH = {"basis_flow": "uniform", "stations": 60, "girth": 14, "panels_per_length": 40, "num_side": 32,
+               "time_step": TABLE1_TIME_STEP}
 # The ring (the wet-frequency tuning of SOURCE.md) and the 5-minute demo keep the coarse mesh they
 # were made with: double body, body 40 x 10, 20 free-surface panels per L.
-COARSE_MESH = {"basis_flow": None, "stations": 40, "girth": 10, "panels_per_length": 20, "num_side": 16}
+COARSE_MESH = {"basis_flow": None, "stations": 40, "girth": 10, "panels_per_length": 20, "num_side": 16,
+               "time_step": TIME_STEP}
 NK_COMMENT = ("# basis_flow: uniform (Neumann-Kelvin): the double-body basis flow stagnates behind the transom, where\n"
               "# a refined free surface carries a growing mode (docs/validation.md, \"Table 1 on the DTC\").\n")
 
@@ -115,7 +122,7 @@ water: {{density: 1025.0}}
 panels: {{stations: {mesh['stations']}, girth: {mesh['girth']}}}
 free_surface: {{upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,
                panels_per_length: {mesh['panels_per_length']}, num_side: {mesh['num_side']}, filter_period: {FILTER_PERIOD:g}}}
-time: {{time_step: {TIME_STEP:g}, duration: {duration:g}}}   # ramp {RAMP_PERIODS} + {steady} encounter periods of {te:.3f} s
+time: {{time_step: {mesh['time_step']:g}, duration: {duration:g}}}   # ramp {RAMP_PERIODS} + {steady} encounter periods of {te:.3f} s
 structure:
   model: modes
   beam:

@@ -754,17 +754,16 @@ TEST(HydroelasticCase, BeamModelBadInputNamesTheKey) {
 
 // The discriminating check of `elastic_local_damping` (docs/theory/hydroelastic.md §9), on the mesh
 // where it matters: the DTC of Table 1 at model scale (case_17_model_scale.yaml, brought back to the
-// double-body basis flow that b0 and Tuck's form are about, and to the 469 half-hull panels and 20
-// free-surface panels per L that the check was made on) at 18 kn full scale, a calm-water 2-node
-// ring with the 2 % structural damping. With b0 as formed by the hull gradient (`computed`) its diagonal
-// cancels the structural damping and the ring hardly decays; the default keeps b0's antisymmetric part and
-// the ring decays at nearly the structural rate; Tuck's form (`hull_advection: tuck`), whose b0
-// is antisymmetric by construction, applied as formed decays alike: the dropped diagonal was
-// discretisation error. Bounds: the structural rate is 0.02 × f_dry/f_wet ≈ 0.014 of the wet mode,
-// less what the free surface and the coupling take or give at speed (a few 10⁻³: the two forms
-// also differ in the memory flow's hull term, so their rings need not agree closely; the measured
-// rates are in docs/validation.md); `computed` must be below half of the structural rate, the
-// other two above 0.01.
+// double-body basis flow that b0 and Tuck's form are about, and to the 469 half-hull panels, the 20
+// free-surface panels per L and the time step that the check was made on) at 18 kn full scale, a calm-water
+// 2-node ring with the 2 % structural damping. With b0 as formed by the hull gradient (`computed`) its
+// diagonal cancels the structural damping and the ring hardly decays; the default keeps b0's antisymmetric
+// part and the ring decays at nearly the structural rate; Tuck's form (`hull_advection: tuck`), whose b0 is
+// antisymmetric by construction, applied as formed decays alike: the dropped diagonal was discretisation
+// error. Bounds: the structural rate is 0.02 × f_dry/f_wet ≈ 0.014 of the wet mode, less what the free
+// surface and the coupling take or give at speed (a few 10⁻³: the two forms also differ in the memory flow's
+// hull term, so their rings need not agree closely; the measured rates are in docs/validation.md); `computed`
+// must be below half of the structural rate, the other two above 0.01.
 TEST(HydroelasticCase, ElasticLocalDampingCorrectionIsConfirmedByTucksFormOnTheDtc) {
   std::ifstream in(std::filesystem::path(HYDROFLEX_SOURCE_DIR) /
                    "validation/dtc_table1/case_17_model_scale.yaml");
@@ -780,6 +779,7 @@ TEST(HydroelasticCase, ElasticLocalDampingCorrectionIsConfirmedByTucksFormOnTheD
     text.replace(at, from.size(), to);
   };
   replace("duration: 13.104", "duration: 1.8");
+  replace("time_step: 0.0049302", "time_step: 0.0024651");
   replace("basis_flow: uniform\n", "");
   replace("panels: {stations: 60, girth: 14}", "panels: {stations: 40, girth: 10}");
   replace("panels_per_length: 40", "panels_per_length: 20");
