@@ -68,6 +68,7 @@ TEST(DenseProduct, StreamProductColumnsAreBitwiseIndependentOfTheirCompany) {
       stream_product(a, VectorX(x.col(k)), y);
       alone.push_back(y);
       const VectorX eigen = a * x.col(k);
+      // Two orders of summation of ~1 000 terms of order 1: a few 1e-14 of the largest element.
       EXPECT_LE((y - eigen).cwiseAbs().maxCoeff(), 1e-12 * eigen.cwiseAbs().maxCoeff());
     }
     for (const int threads : {1, 2, 3, 7}) {

@@ -37,10 +37,10 @@ class ShipFlow {
   ~ShipFlow();
   ShipFlow& operator=(const ShipFlow&) = delete;
 
-  /// A second flow of the same body, modes and options whose set-up is this one's, shared and not
-  /// recomputed: the LU and Dirichlet-to-Neumann matrix of every parity group, the factorised
-  /// advection steps, the wave patterns and the local-flow data (read-only after construction, so
-  /// the two may be computed on two threads at once). Its state starts as a copy of this one's
+  /// A second flow of the same body, modes and options whose set-up is this one's, not recomputed:
+  /// the LU and Dirichlet-to-Neumann matrix of every parity group and the factorised advection
+  /// steps are shared (read-only after construction, so the two may be computed on two threads at
+  /// once); the wave patterns and the local-flow data are copied. Its state starts as a copy of this one's
   /// and is stepped independently (`split_whipping`: the same ship without slamming). The shared
   /// data is reference-counted: either flow may be destroyed first.
   [[nodiscard]] std::unique_ptr<ShipFlow> twin() const;
