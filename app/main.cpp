@@ -221,7 +221,8 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
       const fs::path out_dir =
           sweep_out.empty() ? fs::path("out") / fs::path(sweep_file).stem() : fs::path(sweep_out);
       const auto plan =
-          hydroflex::sweep::load_sweep(sweep_file, {hydroflex::sweep::sweep_cache_directory(out_dir)});
+          hydroflex::sweep::load_sweep(sweep_file, {hydroflex::sweep::sweep_cache_directory(out_dir),
+                                                    hydroflex::sweep::sweep_flow_cache_directory(out_dir)});
       const auto outcome =
           hydroflex::sweep::run_sweep(plan, {out_dir, sweep_threads, verbosity, sweep_force}, session);
       if (session.rank() == 0) {

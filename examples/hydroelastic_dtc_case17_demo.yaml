@@ -10,6 +10,9 @@ hull: {file: ../out/dtc_full_scale/DTC-full-scale.stl, format: stl}
 condition: {draft: 14.5, trim_deg: 0.0, lcg: 174.056, vcg: 19.85}   # design draught; KG assumed (SOURCE.md)
 water: {density: 1025.0}
 speed: 9.260   # 18 kn
+# Set-up data of this mesh (the flow's LU and Dirichlet-to-Neumann matrix, the slamming tables),
+# reused by every case of the same mesh and speed:
+cache_directory: ../out/cache
 dofs: [heave, pitch]
 panels: {stations: 40, girth: 10}
 free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,
@@ -32,8 +35,7 @@ structure:
   damping_ratio: 0.02
 waves: {height: 9, period: 15.4, heading_deg: 180, ramp_periods: 3}
 sectional_loads: {cuts_x: [88.75, 177.5, 266.25]}   # 0.25, 0.5, 0.75 Lpp
-slamming: {model: gwm, sections: 41, x_range: [295, 355], contact_points: 60,
-           cache_directory: ../out/slamming_cache}
+slamming: {model: gwm, sections: 41, x_range: [295, 355], contact_points: 60}
 split_whipping: true
 sensors:
   - {name: F1, position: [324, 11.943, 18.000], size: [2.6, 2.6]}

@@ -11,6 +11,9 @@ speed: 9.260   # 18 kn
 # basis_flow: uniform (Neumann-Kelvin): the double-body basis flow stagnates behind the transom, where
 # a refined free surface carries a growing mode (docs/validation.md, "Table 1 on the DTC").
 basis_flow: uniform
+# Set-up data of this mesh (the flow's LU and Dirichlet-to-Neumann matrix, the slamming tables),
+# reused by every case of the same mesh and speed:
+cache_directory: ../../out/dtc_table1/cache
 dofs: [heave, pitch]
 panels: {stations: 60, girth: 14}
 free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,
@@ -33,8 +36,7 @@ structure:
   damping_ratio: 0.02
 waves: {height: 12, period: 14.341, heading_deg: 180, ramp_periods: 3}
 sectional_loads: {cuts_x: [88.75, 177.5, 266.25]}   # 0.25, 0.5, 0.75 Lpp
-slamming: {model: gwm, sections: 41, x_range: [295, 355], contact_points: 60,
-           cache_directory: ../../out/dtc_table1/slamming_cache}
+slamming: {model: gwm, sections: 41, x_range: [295, 355], contact_points: 60}
 split_whipping: true
 sensors:
   - {name: F1, position: [324, 11.943, 18.000], size: [2.6, 2.6]}

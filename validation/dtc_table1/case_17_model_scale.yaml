@@ -10,6 +10,7 @@ condition: {draft: 0.244079, trim_deg: 0.0, lcg: 2.9298904, vcg: 0.3341357}
 water: {density: 1025.0}
 speed: 1.201413
 basis_flow: uniform
+cache_directory: ../../out/dtc_table1/cache
 dofs: [heave, pitch]
 panels: {stations: 60, girth: 14}
 free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0, panels_per_length: 40,
@@ -38,7 +39,6 @@ slamming:
   sections: 41
   x_range: [4.965745, 5.975727]
   contact_points: 60
-  cache_directory: ../../out/dtc_table1/slamming_cache
 split_whipping: true
 sensors:
 - name: F1

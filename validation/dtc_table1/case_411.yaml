@@ -11,6 +11,9 @@ speed: 5.144   # 10 kn
 # basis_flow: uniform (Neumann-Kelvin): the double-body basis flow stagnates behind the transom, where
 # a refined free surface carries a growing mode (docs/validation.md, "Table 1 on the DTC").
 basis_flow: uniform
+# Set-up data of this mesh (the flow's LU and Dirichlet-to-Neumann matrix, the slamming tables),
+# reused by every case of the same mesh and speed:
+cache_directory: ../../out/dtc_table1/cache
 dofs: [heave, pitch]
 panels: {stations: 60, girth: 14}
 free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,
@@ -36,7 +39,6 @@ sectional_loads: {cuts_x: [88.75, 177.5, 266.25]}   # 0.25, 0.5, 0.75 Lpp
 slamming:
   model: gwm
   contact_points: 60
-  cache_directory: ../../out/dtc_table1/slamming_cache
   regions:
     - {x_range: [-6, 14], sections: 20}
     - {x_range: [295, 355], sections: 41}

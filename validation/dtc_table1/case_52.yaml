@@ -11,6 +11,9 @@ water: {density: 1025.0}
 # a refined free surface carries a growing mode (docs/validation.md, "Table 1 on the DTC").
 # At zero speed the two basis flows coincide; the key keeps the six cases alike.
 basis_flow: uniform
+# Set-up data of this mesh (the flow's LU and Dirichlet-to-Neumann matrix, the slamming tables),
+# reused by every case of the same mesh and speed:
+cache_directory: ../../out/dtc_table1/cache
 dofs: [heave, pitch]
 panels: {stations: 60, girth: 14}
 free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,
@@ -33,8 +36,7 @@ structure:
   damping_ratio: 0.02
 waves: {height: 9, period: 13.65, heading_deg: 0, ramp_periods: 3}
 sectional_loads: {cuts_x: [88.75, 177.5, 266.25]}   # 0.25, 0.5, 0.75 Lpp
-slamming: {model: gwm, sections: 41, x_range: [-6, 14], contact_points: 60,
-           cache_directory: ../../out/dtc_table1/slamming_cache}
+slamming: {model: gwm, sections: 41, x_range: [-6, 14], contact_points: 60}
 split_whipping: true
 sensors:
   - {name: F1, position: [-4, 12.587, 15.528], size: [2.6, 2.6]}

@@ -96,16 +96,16 @@ def encounter_period(period, heading_deg, speed):
 
 
 def case_text(name, period, height, heading, knots, region, sensor_rows, hull, masses, steady, header,
-              cache="../../out/dtc_table1/slamming_cache", mesh=TABLE1_MESH):
+              cache="../../out/dtc_table1/cache", mesh=TABLE1_MESH):
     speed = knots * KNOT
     te = encounter_period(period, heading, speed)
     duration = round((RAMP_PERIODS + steady) * te + 0.5)
     if region == "bow":
-        slam = f"slamming: {{model: gwm, sections: 41, x_range: [{BOW_RANGE[0]:g}, {BOW_RANGE[1]:g}], contact_points: 60,\n           cache_directory: {cache}}}"
+        slam = f"slamming: {{model: gwm, sections: 41, x_range: [{BOW_RANGE[0]:g}, {BOW_RANGE[1]:g}], contact_points: 60}}"
     elif region == "stern":
-        slam = f"slamming: {{model: gwm, sections: 41, x_range: [{STERN_RANGE[0]:g}, {STERN_RANGE[1]:g}], contact_points: 60,\n           cache_directory: {cache}}}"
+        slam = f"slamming: {{model: gwm, sections: 41, x_range: [{STERN_RANGE[0]:g}, {STERN_RANGE[1]:g}], contact_points: 60}}"
     else:
-        slam = (f"slamming:\n  model: gwm\n  contact_points: 60\n  cache_directory: {cache}\n  regions:\n"
+        slam = (f"slamming:\n  model: gwm\n  contact_points: 60\n  regions:\n"
                 f"    - {{x_range: [{STERN_RANGE[0]:g}, {STERN_RANGE[1]:g}], sections: 20}}\n"
                 f"    - {{x_range: [{BOW_RANGE[0]:g}, {BOW_RANGE[1]:g}], sections: 41}}")
     speed_line = f"speed: {speed:.3f}   # {knots:g} kn\n" if knots > 0 else ""
@@ -118,7 +118,10 @@ case: hydroelastic
 hull: {{file: {hull}, format: stl}}
 condition: {{draft: 14.5, trim_deg: 0.0, lcg: 174.056, vcg: 19.85}}   # design draught; KG assumed (SOURCE.md)
 water: {{density: 1025.0}}
-{speed_line}{basis_line}dofs: [heave, pitch]
+{speed_line}{basis_line}# Set-up data of this mesh (the flow's LU and Dirichlet-to-Neumann matrix, the slamming tables),
+# reused by every case of the same mesh and speed:
+cache_directory: {cache}
+dofs: [heave, pitch]
 panels: {{stations: {mesh['stations']}, girth: {mesh['girth']}}}
 free_surface: {{upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,
                panels_per_length: {mesh['panels_per_length']}, num_side: {mesh['num_side']}, filter_period: {FILTER_PERIOD:g}}}
@@ -211,7 +214,7 @@ def main():
               "#   /usr/bin/python3 validation/dtc_table1/make_full_scale_hull.py\n"
               "#   hydroflex run examples/hydroelastic_dtc_case17_demo.yaml -o out/demo && hydroflex plot out/demo/results.nc")
     text = case_text("17", *TABLE1["17"], bow, "../out/dtc_full_scale/DTC-full-scale.stl",
-                     "../validation/dtc_table1/dtc_segment_masses.csv", 3, header, cache="../out/slamming_cache",
+                     "../validation/dtc_table1/dtc_segment_masses.csv", 3, header, cache="../out/cache",
                      mesh=COARSE_MESH)
     with open(os.path.join(ROOT, "examples", "hydroelastic_dtc_case17_demo.yaml"), "w") as f:
         f.write(text)

@@ -7,6 +7,9 @@ case: hydroelastic
 hull: {file: ../../out/dtc_full_scale/DTC-full-scale.stl, format: stl}
 condition: {draft: 14.5, trim_deg: 0.0, lcg: 174.056, vcg: 19.85}   # design draught; KG assumed (SOURCE.md)
 water: {density: 1025.0}
+# Set-up data of this mesh (the flow's LU and Dirichlet-to-Neumann matrix, the slamming tables),
+# reused by every case of the same mesh and speed:
+cache_directory: ../../out/dtc_table1/cache
 dofs: [heave, pitch]
 panels: {stations: 40, girth: 10}
 free_surface: {upstream_lengths: 1.5, downstream_lengths: 1.5, side_lengths: 1.5, damping_lengths: 1.0,

@@ -383,6 +383,17 @@ class HydroelasticRun final : public PreparedRun {
     const bool acceleration_dependent =
         input_.slamming && input_.slamming->active() &&
         input_.slamming->options.applied_force != slamming::AppliedSlammingForce::impact;
+    if (input_.slamming && input_.slamming->active() &&
+        input_.slamming->options.applied_force == slamming::AppliedSlammingForce::total) {
+      // The GWM's hydrostatic part ρgA(h), h from each section's keel, holds the sections' whole
+      // still-water buoyancy (which the weight balances at the calm equilibrium) and its change in
+      // waves (which C q, or the nonlinear restoring, holds): both counted twice (docs/validation.md).
+      core::warn(
+          "hydroelastic: slamming.applied_force total adds the GWM's hydrostatic part rho g A(h) to the "
+          "structure: the sections' still-water buoyancy, already balanced by the weight, and the restoring "
+          "that the flow's C q (or the nonlinear loads) already holds are counted twice, which lifts and "
+          "trims the bow and weakens its slams. Use impact (the default) or dynamic");
+    }
     ship_options.coupling_iterations =
         input_.coupling_iterations > 0 ? input_.coupling_iterations : (acceleration_dependent ? 20 : 1);
     ship_options.coupling_tolerance = input_.coupling_tolerance;
@@ -1127,11 +1138,6 @@ class HydroelasticRun final : public PreparedRun {
   void use_nonlinear(const PlacedHullFlow& flow, std::initializer_list<Ship*> ships,
                      const waves::IncidentWave* wave) const {
     if (!input_.nonlinear.active()) return;
-    if (input_.slamming && input_.slamming->active() &&
-        input_.slamming->options.applied_force == slamming::AppliedSlammingForce::total)
-      core::warn(
-          "hydroelastic: slamming.applied_force total adds the GWM's hydrostatic part, which the nonlinear "
-          "restoring already holds at the sections (counted twice); use impact or dynamic");
     const auto hull = nonlinear_hull_mesh(input_.nonlinear, flow.floating.placed)
                           .translated(Vec3(-flow.reference_x, 0.0, 0.0));
     for (auto* s : ships)
@@ -1310,7 +1316,12 @@ std::unique_ptr<PreparedRun> prepare_hydroelastic(io::CaseDocument& doc, io::Cas
     o.relative_velocity = slamming::relative_velocity_from_string(velocity).value_or(o.relative_velocity);
     const auto applied = block->choice("applied_force", {"impact", "dynamic", "total"}, "impact");
     o.applied_force = slamming::applied_slamming_force_from_string(applied).value_or(o.applied_force);
-    if (block->has("cache_directory")) o.cache_directory = block->path_value("cache_directory", "");
+    // The tables' directory, or the case's `cache_directory` (the flow operators' too).
+    if (block->has("cache_directory")) {
+      o.cache_directory = block->path_value("cache_directory", "");
+    } else {
+      o.cache_directory = in.rankine.settings.cache_directory;
+    }
     block->finish();
     in.slamming = sl;
   }

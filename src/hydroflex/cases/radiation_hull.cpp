@@ -395,6 +395,7 @@ HullRankineInput read_hull_rankine_input(io::CaseDocument& doc, io::CaseNode& ro
   if (speed && froude) {
     root.problem("froude_number", "give either `speed` (m/s) or `froude_number` (U/sqrt(gL)), not both");
   }
+  if (root.has("cache_directory")) s.cache_directory = root.path_value("cache_directory", "");
   s.speed = speed.value_or(0.0);
   s.froude_number = froude.value_or(-1.0);
   s.basis_flow =

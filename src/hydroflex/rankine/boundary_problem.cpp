@@ -9,6 +9,8 @@
 #include <string>
 
 #include "hydroflex/core/error.hpp"
+#include "hydroflex/core/log.hpp"
+#include "hydroflex/rankine/flow_operator_cache.hpp"
 
 namespace hydroflex::rankine {
 
@@ -78,47 +80,77 @@ BoundaryProblem::BoundaryProblem(std::vector<Panel> body, std::vector<Panel> fre
                      "body normal patterns of " << options_.body_normal_patterns.rows() << " rows");
   }
   const auto images = symmetry_.images();
+  // The cache: the LU and D_bf of this very problem (flow_operator_cache.hpp).
+  std::optional<FlowOperators> cached;
+  if (!options_.cache_directory.empty() && !options_.body_normal_data) {
+    cache_identity_ = flow_operator_identity(body_, free_surface_, symmetry_, options_);
+    cache_key_ = flow_operator_key(cache_identity_);
+    FlowOperatorLoad load = load_flow_operators(options_.cache_directory, cache_identity_, nb, nf,
+                                                options_.store_free_surface_dipole);
+    if (load.bad_file) {
+      core::warn("rankine: flow operator cache: {}; assembling and factorising (the file is rewritten)",
+                 load.reason);
+    }
+    cached = std::move(load.operators);
+  }
+  const bool assemble = !cached;
   // Transposed assembly: column i of `lhs_t` is row i of the matrix (collocation point i), so that
-  // each thread fills whole contiguous columns; one in-place transpose at the end.
-  MatrixX lhs_t = MatrixX::Zero(n, n);
+  // each thread fills whole contiguous columns; one in-place transpose at the end. From the cache
+  // only the pattern sources are summed (the same loop and order: the same bits).
+  MatrixX lhs_t;
+  if (assemble) lhs_t = MatrixX::Zero(n, n);
   MatrixX body_source_t;
   if (options_.body_normal_data) body_source_t = MatrixX::Zero(nb, n);
   pattern_source_ = MatrixX::Zero(n, np);
-  const bool store_dipole = options_.store_free_surface_dipole;
+  const bool store_dipole = options_.store_free_surface_dipole && assemble;
   if (store_dipole) body_fs_dipole_ = MatrixX::Zero(nb, nf);
   const Eigen::SparseMatrix<double>& body_collocation = body_basis_.collocation();
   double max_fs_fs_dipole = 0.0;
+  if (assemble || np > 0) {
 #pragma omp parallel reduction(max : max_fs_fs_dipole)
-  {
-    std::vector<CoefficientInfluence> influences;
-    VectorX pattern_row(np);
+    {
+      std::vector<CoefficientInfluence> influences;
+      VectorX pattern_row(np);
 #pragma omp for schedule(dynamic, 4)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const bool body_row = i < nb;
-      const Vec3& x = body_row ? body_[static_cast<std::size_t>(i)].centroid
-                               : free_surface_[static_cast<std::size_t>(i - nb)].centroid;
-      pattern_row.setZero();
-      for (std::size_t p = 0; p < body_.size(); ++p) {
-        body_basis_.panel_influences(p, x, images, options_.integrals, influences);
-        for (const auto& c : influences) {
-          lhs_t(c.coefficient, i) += c.dipole;
-          if (options_.body_normal_data) body_source_t(c.coefficient, i) += c.source;
-          if (np > 0) pattern_row += c.source * options_.body_normal_patterns.row(c.coefficient).transpose();
-        }
-      }
-      for (std::size_t p = 0; p < free_surface_.size(); ++p) {
-        free_surface_basis_.panel_influences(p, x, images, options_.integrals, influences);
-        for (const auto& c : influences) {
-          lhs_t(nb + c.coefficient, i) -= c.source;
-          if (body_row) {
-            if (store_dipole) body_fs_dipole_(i, c.coefficient) += c.dipole;
-          } else {
-            max_fs_fs_dipole = std::max(max_fs_fs_dipole, std::abs(c.dipole));
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const bool body_row = i < nb;
+        const Vec3& x = body_row ? body_[static_cast<std::size_t>(i)].centroid
+                                 : free_surface_[static_cast<std::size_t>(i - nb)].centroid;
+        pattern_row.setZero();
+        for (std::size_t p = 0; p < body_.size(); ++p) {
+          body_basis_.panel_influences(p, x, images, options_.integrals, influences);
+          for (const auto& c : influences) {
+            if (assemble) lhs_t(c.coefficient, i) += c.dipole;
+            if (options_.body_normal_data) body_source_t(c.coefficient, i) += c.source;
+            if (np > 0)
+              pattern_row += c.source * options_.body_normal_patterns.row(c.coefficient).transpose();
           }
         }
+        for (std::size_t p = 0; p < free_surface_.size() && assemble; ++p) {
+          free_surface_basis_.panel_influences(p, x, images, options_.integrals, influences);
+          for (const auto& c : influences) {
+            lhs_t(nb + c.coefficient, i) -= c.source;
+            if (body_row) {
+              if (store_dipole) body_fs_dipole_(i, c.coefficient) += c.dipole;
+            } else {
+              max_fs_fs_dipole = std::max(max_fs_fs_dipole, std::abs(c.dipole));
+            }
+          }
+        }
+        if (np > 0) pattern_source_.row(i) = pattern_row.transpose();
       }
-      if (np > 0) pattern_source_.row(i) = pattern_row.transpose();
     }
+  }
+  if (options_.body_normal_data) body_source_ = body_source_t.transpose();
+  if (cached) {
+    lu_ = DenseLu::from_factors(std::move(cached->lu_factors), std::move(cached->pivots));
+    body_fs_dipole_ = std::move(cached->body_fs_dipole);
+    cached_dirichlet_to_neumann_ = std::move(cached->dirichlet_to_neumann);
+    cached_spectral_radius_ = cached->spectral_radius;
+    assembly_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    spdlog::info("rankine: flow operators of {} unknowns read from the cache {} ({:.2f} s)", n,
+                 flow_operator_file(options_.cache_directory, cache_key_).string(), assembly_seconds_);
+    return;
   }
   // 2π B_j(x_i) on the body rows (the free-surface rows' 2π term multiplies known data).
   for (Eigen::Index k = 0; k < body_collocation.outerSize(); ++k) {
@@ -129,12 +161,23 @@ BoundaryProblem::BoundaryProblem(std::vector<Panel> body, std::vector<Panel> fre
   HYDROFLEX_VERIFY(max_fs_fs_dipole < 1e-10,
                    "free-surface panels must lie in z = 0 (dipole " << max_fs_fs_dipole << ")");
   lhs_t.transposeInPlace();
-  if (options_.body_normal_data) body_source_ = body_source_t.transpose();
   const auto assembled = std::chrono::steady_clock::now();
   lu_ = DenseLu(std::move(lhs_t));
   const auto factorised = std::chrono::steady_clock::now();
   assembly_seconds_ = std::chrono::duration<double>(assembled - start).count();
   factorisation_seconds_ = std::chrono::duration<double>(factorised - assembled).count();
+}
+
+void BoundaryProblem::store_in_cache(const MatrixX& dirichlet_to_neumann, double spectral_radius) const {
+  if (cache_identity_.empty() || from_cache()) return;
+  const auto start = std::chrono::steady_clock::now();
+  if (store_flow_operators(options_.cache_directory, cache_identity_, lu_.factors(), lu_.pivots(),
+                           body_fs_dipole_, dirichlet_to_neumann, spectral_radius)) {
+    spdlog::info("rankine: flow operators of {} unknowns written to the cache {} ({:.2f} s)",
+                 num_body() + num_free_surface(),
+                 flow_operator_file(options_.cache_directory, cache_key_).string(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
 }
 
 VectorX BoundaryProblem::solve_rhs(VectorX rhs, const VectorX& free_surface_potential) const {

@@ -25,6 +25,9 @@
 /// its products with a few fixed body-data patterns (N × P, `body_normal_patterns`).
 #pragma once
 
+#include <cstdint>
+#include <filesystem>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -57,6 +60,10 @@ struct BoundaryProblemOptions {
   /// explicit-operator path (formed once for the Dirichlet-to-Neumann matrix and the adjoint), slow
   /// for solve() with free-surface data; the peak memory of that path is then LU + N_f².
   bool store_free_surface_dipole = true;
+  /// Directory of the on-disk operator cache (flow_operator_cache.hpp; empty: none), used by a
+  /// problem without body normal data (the memory problem): the LU and D_bf are read from it when
+  /// there, and only the pattern sources are assembled.
+  std::filesystem::path cache_directory;
 };
 
 /// Body potential and free-surface normal derivative of one solve.
@@ -118,6 +125,20 @@ class BoundaryProblem {
   [[nodiscard]] double factorisation_seconds() const { return factorisation_seconds_; }
   [[nodiscard]] double lu_storage_bytes() const { return lu_.storage_bytes(); }
 
+  /// The LU and D_bf were read from options.cache_directory.
+  [[nodiscard]] bool from_cache() const { return cached_dirichlet_to_neumann_ != nullptr; }
+  /// The Dirichlet-to-Neumann matrix and its spectral radius (1/m) read with them (null, 0 when not
+  /// from_cache()).
+  [[nodiscard]] std::shared_ptr<const MatrixX> cached_dirichlet_to_neumann() const {
+    return cached_dirichlet_to_neumann_;
+  }
+  [[nodiscard]] double cached_spectral_radius() const { return cached_spectral_radius_; }
+  /// The key of this problem in the cache (0 without a cache directory).
+  [[nodiscard]] std::uint64_t cache_key() const { return cache_key_; }
+  /// Writes the LU, D_bf and the given Dirichlet-to-Neumann matrix and spectral radius to the cache
+  /// (nothing without a cache directory or when read from it). A failure warns and returns.
+  void store_in_cache(const MatrixX& dirichlet_to_neumann, double spectral_radius) const;
+
  private:
   std::vector<Panel> body_;
   std::vector<Panel> free_surface_;
@@ -135,6 +156,10 @@ class BoundaryProblem {
   [[nodiscard]] MatrixX free_surface_dipole_columns(Eigen::Index first, Eigen::Index count) const;
   double assembly_seconds_ = 0.0;
   double factorisation_seconds_ = 0.0;
+  std::vector<std::uint64_t> cache_identity_;  ///< flow_operator_identity (empty: no cache)
+  std::uint64_t cache_key_ = 0;
+  std::shared_ptr<const MatrixX> cached_dirichlet_to_neumann_;
+  double cached_spectral_radius_ = 0.0;
 };
 
 /// Source and dipole influence (images included) of panel `j` at `point`: {S, D}.

@@ -26,6 +26,19 @@ DenseLu::DenseLu(core::MatrixX matrix) : factors_(std::move(matrix)) {
   HYDROFLEX_VERIFY(info == 0, "dgetrf failed with info = " << info);
 }
 
+DenseLu DenseLu::from_factors(core::MatrixX factors, std::vector<int> pivots) {
+  HYDROFLEX_VERIFY(
+      factors.rows() == factors.cols() && static_cast<Eigen::Index>(pivots.size()) == factors.rows(),
+      "LU factors of " << factors.rows() << " x " << factors.cols() << " with " << pivots.size()
+                       << " pivots");
+  for (const int p : pivots)
+    HYDROFLEX_VERIFY(p >= 1 && p <= factors.rows(), "LU pivot " << p << " out of range");
+  DenseLu lu;
+  lu.factors_ = std::move(factors);
+  lu.pivots_ = std::move(pivots);
+  return lu;
+}
+
 // dgetrs without LAPACKE's NaN scan of the N × N factors (checked once, when factorised): for one
 // right-hand side that scan costs as much as the solve.
 void DenseLu::solve_in_place(core::MatrixX& rhs, bool transpose) const {

@@ -15,6 +15,7 @@
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
+#include "hydroflex/rankine/flow_operator_cache.hpp"
 #include "hydroflex/rankine/hemisphere_mesh.hpp"
 #include "hydroflex/rankine/local_vertical_derivative.hpp"
 #include "hydroflex/rankine/ship_flow.hpp"
@@ -657,6 +658,19 @@ ParityGroupFlow::ParityGroupFlow(const std::vector<Panel>& body_quarter,
     marcher_options.filter_grid =
         StructuredGrid{options.filter_rings, options.filter_sectors, parity.y_plane, parity.x_plane, false};
   }
+  // The Dirichlet-to-Neumann matrix and its spectral radius: from the operator cache, or formed
+  // here and written to it with the LU (flow_operator_cache.hpp).
+  if (m.memory->from_cache()) {
+    marcher_options.dirichlet_to_neumann = m.memory->cached_dirichlet_to_neumann();
+    marcher_options.dirichlet_to_neumann_spectral_radius = m.memory->cached_spectral_radius();
+  } else if (m.memory->cache_key() != 0) {
+    marcher_options.dirichlet_to_neumann =
+        std::make_shared<const MatrixX>(m.memory->dirichlet_to_neumann_matrix());
+    marcher_options.dirichlet_to_neumann_spectral_radius =
+        dirichlet_to_neumann_spectral_radius(*marcher_options.dirichlet_to_neumann);
+    m.memory->store_in_cache(*marcher_options.dirichlet_to_neumann,
+                             marcher_options.dirichlet_to_neumann_spectral_radius);
+  }
   m.marcher.emplace(*m.memory, marcher_options);
   {
     double x_min = 1e300, x_max = -1e300;
@@ -674,7 +688,12 @@ ParityGroupFlow::ParityGroupFlow(const std::vector<Panel>& body_quarter,
     const double span = 2.0 * std::sqrt(m.elevation_limit / options.gravity) / options.time_step;
     const int steps = static_cast<int>(std::clamp(
         std::ceil(span), static_cast<double>(options.growth_probe_steps), 10.0 * options.growth_probe_steps));
-    const FreeSurfaceGrowth growth = m.marcher->unfiltered_growth(steps);
+    const std::uint64_t probe_key = m.marcher->probe_key(steps);
+    std::optional<FreeSurfaceGrowth> cached_growth;
+    if (probe_key != 0) cached_growth = load_growth_probe(options.boundary.cache_directory, probe_key, nf);
+    const FreeSurfaceGrowth growth = cached_growth ? *cached_growth : m.marcher->unfiltered_growth(steps);
+    if (probe_key != 0 && !cached_growth)
+      store_growth_probe(options.boundary.cache_directory, probe_key, growth);
     if (growth.window > 0.0 && growth.rate * growth.window > std::log(2.0) && growth.panel >= 0) {
       const Vec3& at = free_surface_quarter[static_cast<std::size_t>(growth.panel)].centroid;
       core::warn(

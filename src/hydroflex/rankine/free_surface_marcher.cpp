@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "hydroflex/core/cache_file.hpp"
 #include "hydroflex/core/dense_product.hpp"
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/core/log.hpp"
@@ -87,7 +88,9 @@ FreeSurfaceMarcher::FreeSurfaceMarcher(const BoundaryProblem& problem, FreeSurfa
     } else {
       operator_ = std::make_shared<const MatrixX>(problem.dirichlet_to_neumann_matrix());
     }
-    lambda = dirichlet_to_neumann_spectral_radius(*operator_);
+    lambda = options_.dirichlet_to_neumann && options_.dirichlet_to_neumann_spectral_radius > 0.0
+                 ? options_.dirichlet_to_neumann_spectral_radius
+                 : dirichlet_to_neumann_spectral_radius(*operator_);
   } else {
     lambda = dirichlet_to_neumann_spectral_radius(problem);
   }
@@ -221,6 +224,32 @@ void FreeSurfaceMarcher::form_normal_derivatives(
       done[together[c]] = true;
     }
   }
+}
+
+std::uint64_t FreeSurfaceMarcher::probe_key(int steps) const {
+  if (problem_->cache_key() == 0) return 0;
+  core::Fnv1a hash;
+  hash.add_word(problem_->cache_key());
+  hash.add_word(static_cast<std::uint64_t>(steps));
+  hash.add_word(options_.explicit_operator ? 1 : 0);
+  hash.add_double(options_.time_step);
+  hash.add_double(options_.gravity);
+  for (Eigen::Index i = 0; i < nu_.size(); ++i) hash.add_double(nu_[i]);
+  if (options_.advection) {
+    const auto& a = options_.advection->advection;
+    hash.add_word(static_cast<std::uint64_t>(a.nonZeros()));
+    for (Eigen::Index k = 0; k < a.outerSize(); ++k) {
+      for (SpeedTerms::Sparse::InnerIterator it(a, k); it; ++it) {
+        hash.add_word(static_cast<std::uint64_t>(it.row()));
+        hash.add_word(static_cast<std::uint64_t>(it.col()));
+        hash.add_double(it.value());
+      }
+    }
+    const VectorX& strain = options_.advection->vertical_strain;
+    hash.add_word(static_cast<std::uint64_t>(strain.size()));
+    for (Eigen::Index i = 0; i < strain.size(); ++i) hash.add_double(strain[i]);
+  }
+  return hash.value() == 0 ? 1 : hash.value();
 }
 
 FreeSurfaceGrowth FreeSurfaceMarcher::unfiltered_growth(int steps) const {

@@ -80,6 +80,8 @@ struct FreeSurfaceMarcherOptions {
   /// The Dirichlet-to-Neumann matrix of the problem formed once by the caller and shared by several
   /// marchers (explicit_operator; null: the marcher forms its own).
   std::shared_ptr<const MatrixX> dirichlet_to_neumann;
+  /// Its spectral radius (1/m) when known (the flow operator cache); 0: estimated here.
+  double dirichlet_to_neumann_spectral_radius = 0.0;
   /// Forward speed (null: zero speed, the scheme above without A and Φ_zz, bit for bit).
   std::shared_ptr<const FreeSurfaceAdvection> advection;
 };
@@ -146,6 +148,11 @@ class FreeSurfaceMarcher {
   /// that the filter may be masking (e.g. a stagnation region of the double-body flow behind a
   /// transom, docs/theory/rankine.md §12.3).
   [[nodiscard]] FreeSurfaceGrowth unfiltered_growth(int steps = 200) const;
+  /// A key of unfiltered_growth(steps)'s result for the flow operator cache: the problem's
+  /// BoundaryProblem::cache_key() hashed with everything else the probe depends on (Δt, g, the
+  /// beach, the advection operator and Φ_zz, the operator form, the steps); 0 when the problem has
+  /// no cache key.
+  [[nodiscard]] std::uint64_t probe_key(int steps) const;
   [[nodiscard]] const VectorX& beach_damping() const { return nu_; }
 
  private:

@@ -14,6 +14,7 @@
 
 #include "hydroflex/core/error.hpp"
 #include "hydroflex/rankine/basis_flow.hpp"
+#include "hydroflex/rankine/half_hemisphere_fixture.hpp"
 #include "hydroflex/rankine/hemisphere_mesh.hpp"
 #include "hydroflex/waves/airy_wave.hpp"
 
@@ -23,41 +24,11 @@ namespace {
 using core::kGravity;
 using core::kPi;
 
-struct HalfBody {
-  std::vector<Panel> body;
-  std::vector<Panel> free_surface;
-};
-
 /// The floating hemisphere a = 1 m as a half body (y ≥ 0), a coarse polar free surface.
-HalfBody half_hemisphere() {
-  HemisphereMeshOptions mesh;
-  mesh.num_azimuth = 24;
-  mesh.num_polar = 6;
-  mesh.part = MeshPart::half;
-  PolarFreeSurfaceOptions fs;
-  fs.num_azimuth = 24;
-  fs.outer_radius = 8.0;
-  fs.part = MeshPart::half;
-  return {hemisphere_panels(mesh), polar_free_surface_panels(fs)};
-}
+HalfBody half_hemisphere() { return rankine::half_hemisphere(24, 6, 8.0); }
 
 WaveRunOptions options_at(double speed, const HalfBody& hull) {
-  WaveRunOptions o;
-  o.time_step = 0.05;
-  o.amplitude = 0.01;
-  o.heading = kPi;
-  o.frequencies = {std::sqrt(kGravity)};
-  o.fore_aft_symmetric = false;
-  o.beach.start_radius = 5.0;
-  o.beach.end_radius = 8.0;
-  o.beach.strength = 2.0;
-  if (speed > 0.0) {
-    BasisFlowOptions basis;
-    basis.speed = speed;
-    o.basis_flow = std::make_shared<const BasisFlow>(
-        hull.body, Symmetry{Parity::none, Parity::even, Parity::none}, basis);
-  }
-  return o;
+  return half_hemisphere_head_sea(speed, hull, 5.0, 8.0);
 }
 
 /// Heave and pitch as displacement fields h = ê_z and h = ê_y × x, with their gradients.

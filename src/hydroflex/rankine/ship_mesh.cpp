@@ -138,6 +138,7 @@ ShipMesh ship_mesh(const geometry::HullMesh& placed_hull, const ShipMeshSettings
                                           Parity::none, Parity::none, false}});
   }
   o.echo_time_constant = 0.0;
+  o.boundary.cache_directory = settings.cache_directory;
   return setup;
 }
 

@@ -7,6 +7,7 @@
 /// grid per part). Lengths scale with the waterline length L, times with √(L/g).
 #pragma once
 
+#include <filesystem>
 #include <vector>
 
 #include "hydroflex/geometry/free_surface_grid.hpp"
@@ -31,6 +32,9 @@ struct ShipMeshSettings {
   double speed = 0.0;
   double froude_number = -1.0;
   BasisFlowKind basis_flow = BasisFlowKind::double_body;
+  /// Directory of the on-disk cache of the flow operators (flow_operator_cache.hpp; empty: none):
+  /// runs of the same mesh read the LU and Dirichlet-to-Neumann matrix instead of forming them.
+  std::filesystem::path cache_directory;
 };
 
 /// The meshes and free-surface settings of a ship (frequencies and dofs set by the caller).

@@ -9,6 +9,7 @@
 #include <system_error>
 #include <vector>
 
+#include "hydroflex/core/cache_file.hpp"
 #include "hydroflex/core/log.hpp"
 
 namespace hydroflex::slamming {
@@ -17,21 +18,7 @@ namespace {
 
 constexpr char kMagic[8] = {'H', 'F', 'X', 'G', 'W', 'M', 'T', 'B'};
 
-/// 64-bit FNV-1a over a byte stream.
-class Fnv1a {
- public:
-  void add(const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) {
-      value_ ^= bytes[i];
-      value_ *= 1099511628211ULL;
-    }
-  }
-  [[nodiscard]] std::uint64_t value() const { return value_; }
-
- private:
-  std::uint64_t value_ = 14695981039346656037ULL;
-};
+using core::Fnv1a;
 
 /// Appends plain values to a byte buffer (native byte order: the cache is local to a machine).
 class Writer {

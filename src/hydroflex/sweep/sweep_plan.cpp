@@ -365,6 +365,20 @@ SweepPlan parse_sweep(const std::string& text, const std::string& display_name, 
       expanded.values.push_back(parameters[p].parameter.values[combos[c][p]]);
       assignments.push_back(parameters[p].parameter.key + " = " + expanded.values.back());
     }
+    // The base's own cache folders, relative to the base: absolute in the case texts.
+    for (YAML::Node owner : {tree, tree["slamming"]}) {
+      if (!owner.IsMap() || !owner["cache_directory"] || !owner["cache_directory"].IsScalar()) continue;
+      const fs::path given(owner["cache_directory"].Scalar());
+      if (!given.empty() && given.is_relative())
+        owner["cache_directory"] = (base_dir / given).lexically_normal().string();
+    }
+    // Hull cases of the Rankine flow (the kinds that read `cache_directory`).
+    const std::string kind = tree["case"] && tree["case"].IsScalar() ? tree["case"].Scalar() : "";
+    const bool flow_case = tree["hull"] && (kind == "radiation" || kind == "diffraction" ||
+                                            kind == "motions" || kind == "hydroelastic");
+    if (!options.flow_cache_directory.empty() && flow_case && !tree["cache_directory"]) {
+      tree["cache_directory"] = fs::absolute(options.flow_cache_directory).lexically_normal().string();
+    }
     if (!options.cache_directory.empty() && tree["slamming"] && tree["slamming"].IsMap() &&
         !tree["slamming"]["cache_directory"]) {
       tree["slamming"]["cache_directory"] = fs::absolute(options.cache_directory).lexically_normal().string();

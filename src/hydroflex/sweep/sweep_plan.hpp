@@ -71,6 +71,10 @@ struct ExpandOptions {
   /// The slamming-table cache every case shares: set as `slamming.cache_directory` in each case
   /// with a `slamming:` block that names none (empty: left as the base has it).
   std::filesystem::path cache_directory;
+  /// The flow-operator cache (the LU and Dirichlet-to-Neumann matrix of each mesh,
+  /// rankine/flow_operator_cache.hpp): set as the top-level `cache_directory` in each case with a
+  /// `hull:` that names none (empty: left as the base has it).
+  std::filesystem::path flow_cache_directory;
 };
 
 /// Most cases one sweep may expand to (a product of long lists is more likely a mistake).

@@ -383,6 +383,10 @@ fs::path sweep_cache_directory(const fs::path& output_directory) {
   return output_directory / "slamming_cache";
 }
 
+fs::path sweep_flow_cache_directory(const fs::path& output_directory) {
+  return output_directory / "flow_cache";
+}
+
 bool case_is_complete(const fs::path& case_directory, const std::string& text) {
   const fs::path file = case_directory / kCaseFile;
   const fs::path results = case_directory / "results.nc";

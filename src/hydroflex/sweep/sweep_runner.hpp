@@ -54,6 +54,8 @@ struct SweepOutcome {
 
 /// The folder of the slamming-table cache every case of a sweep into `output_directory` shares.
 [[nodiscard]] std::filesystem::path sweep_cache_directory(const std::filesystem::path& output_directory);
+/// The folder of the flow-operator cache (rankine/flow_operator_cache.hpp) of such a sweep.
+[[nodiscard]] std::filesystem::path sweep_flow_cache_directory(const std::filesystem::path& output_directory);
 
 /// Runs the sweep on the session's ranks (collective: every rank calls it with the same plan).
 /// Rank 0 locks DIR for the whole sweep (a second sweep into it is refused) and writes the summary.

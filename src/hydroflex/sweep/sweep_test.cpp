@@ -145,10 +145,11 @@ TEST(SweepPlan, SlammingCasesShareTheSweepsTableCache) {
   const auto dir = test_directory("slamming");
   const auto plan =
       parse_sweep("base: " + example.string() + "\nparameters: {slamming.contact_points: [40, 60]}\n",
-                  "sweep.yaml", dir, {dir / "out/slamming_cache"});
+                  "sweep.yaml", dir, {dir / "out/slamming_cache", dir / "out/flow_cache"});
   ASSERT_EQ(plan.cases.size(), 2U);
   const YAML::Node c = YAML::Load(plan.cases[1].text);
   EXPECT_EQ(c["slamming"]["cache_directory"].as<std::string>(), (dir / "out/slamming_cache").string());
+  EXPECT_EQ(c["cache_directory"].as<std::string>(), (dir / "out/flow_cache").string());
   EXPECT_EQ(c["slamming"]["contact_points"].as<int>(), 60);
   EXPECT_TRUE(fs::path(c["hull"]["file"].as<std::string>()).is_absolute()) << plan.cases[1].text;
 }
