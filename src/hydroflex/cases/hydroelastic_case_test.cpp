@@ -161,6 +161,33 @@ TEST(HydroelasticCase, RegularWaveRunCompletes) {
   EXPECT_EQ(file.values("wave_elevation").size(), heave.size());
 }
 
+// `cache_directory`: the first run writes the flow operators (and at speed the growth probe's
+// result), the second reads them, and the two runs' records agree bit for bit.
+TEST(HydroelasticCase, ASecondRunOfTheMeshReadsTheFlowCacheAndGivesTheSameResults) {
+  const auto cache = std::filesystem::path(HYDROFLEX_TEST_BINARY_DIR) / "hydroelastic_flow_cache";
+  std::filesystem::remove_all(cache);
+  const std::string text =
+      wigley_case("speed: 0.3\ncache_directory: " + cache.string() +
+                  "\ntime: {time_step: 0.0025, duration: 0.2}\n"
+                  "waves: {height: 0.002, period: 0.8, heading_deg: 180, ramp_periods: 0.25}\n");
+  const auto first = run_case(text, "hydroelastic_flow_cache_first");
+  int operators = 0, probes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(cache)) {
+    operators += entry.path().extension() == ".operators";
+    probes += entry.path().extension() == ".probe";
+  }
+  EXPECT_EQ(operators, 1);
+  EXPECT_EQ(probes, 1);
+  const auto second = run_case(text, "hydroelastic_flow_cache_second");
+  io::ResultsFile a(first), b(second);
+  for (const char* name : {"motion_heave", "motion_pitch", "modal_coordinate", "vertical_bending_moment"}) {
+    const auto x = a.values(name), y = b.values(name);
+    ASSERT_EQ(x.size(), y.size()) << name;
+    ASSERT_FALSE(x.empty()) << name;
+    for (std::size_t i = 0; i < x.size(); ++i) ASSERT_EQ(x[i], y[i]) << name << " at " << i;
+  }
+}
+
 // Bow slamming in a steep head wave (H/λ = 0.1, λ = L) on the fore quarter: the GWM impact force on
 // the sections is projected on the modes and rings the girder at its wet 2-node frequency. The
 // whipping part (split_whipping: the same ship without slamming run alongside) must be there and its
