@@ -2,7 +2,8 @@
 // (validation/dtc_table1/case_17.yaml: 18 kn, head seas, 41 GWM sections, 18 sensors, split_whipping,
 // 3 cuts) shortened to 80 s of simulated time, run through the case layer as `hydroflex run` runs
 // it, set-up included (hull, sections, modes, the ship's flow, which the ship without slamming shares); the
-// slamming tables come from the cases' on-disk cache, filled by a first run outside the timing. Counters: the
+// slamming tables and the flow operators (LU, Dirichlet-to-Neumann matrix, growth probe) come from the
+// case's on-disk cache (`cache_directory`), filled by a first run outside the timing. Counters: the
 // steps, the wall time per step including the set-up, the bandwidth floor of a step (the shared dense flow
 // operator read once for both ships and each ship's wave-pattern responses, rankine::step_stream_bytes) and
 // the ratio. The run's own summary line
@@ -48,7 +49,7 @@ void BM_Case17FullScale80s(benchmark::State& state) {
     return;
   }
   const fs::path out = fs::temp_directory_path() / ("hydroflex_case17_" + std::to_string(getpid()));
-  (void)run_case_17(out);  // fills the slamming-table cache
+  (void)run_case_17(out);  // fills the slamming-table and flow-operator cache
   core::RunSummary summary;
   for (auto _ : state) summary = run_case_17(out);
   io::ResultsFile file(out / "results.nc");
