@@ -109,7 +109,8 @@ TEST(CacheFile, TruncatedCorruptForeignAndOverlongFilesAreRefused) {
     EXPECT_NE(in.reason().find(expected_reason), std::string::npos) << in.reason();
   };
   std::vector<char> bytes = bytes_of();
-  bytes.resize(bytes.size() - 16);  // killed while writing (without the rename)
+  ASSERT_GT(bytes.size(), 24U);
+  bytes.erase(bytes.end() - 16, bytes.end());  // killed while writing (without the rename)
   rewrite(bytes);
   refused("truncated");
   bytes = bytes_of();
