@@ -208,6 +208,7 @@ std::vector<std::string> hull_waves_check_report(const HullRankineInput& input, 
   lines.push_back(
       fmt::format("memory: about {:.3g} GB for the flow operators of each parity group",
                   rankine::flow_operator_bytes(setup.body.size(), setup.free_surface.size()) / 1e9));
+  if (auto cache = flow_cache_check_line(input, flow)) lines.push_back(*cache);
   return lines;
 }
 

@@ -1060,6 +1060,7 @@ class HydroelasticRun final : public PreparedRun {
                     "stability estimate dt <= {:.4g} s; time step {:.4g} s",
                     setup.body.size(), setup.free_surface.size(), setup.waterline_length,
                     setup.estimated_stable_time_step, setup.options.time_step));
+    if (auto cache = flow_cache_check_line(input_.rankine, flow)) lines.push_back(*cache);
     BeamInput beam_input = beam_in_flow_frame(frame_shift(flow, input_.case_file, input_.beam_line));
     const structure::TimoshenkoBeam beam = build_beam(beam_input);
     const structure::DryModes dry =

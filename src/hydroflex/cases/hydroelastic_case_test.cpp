@@ -178,6 +178,15 @@ TEST(HydroelasticCase, ASecondRunOfTheMeshReadsTheFlowCacheAndGivesTheSameResult
   }
   EXPECT_EQ(operators, 1);
   EXPECT_EQ(probes, 1);
+  {  // `hydroflex check` says what the folder holds
+    auto doc = io::CaseDocument::parse(text, "hydroelastic.yaml", HYDROFLEX_TEST_BINARY_DIR);
+    const auto lines = prepare_case(doc)->check_report();
+    const bool listed = std::any_of(lines.begin(), lines.end(), [](const std::string& line) {
+      return line.find("flow cache") != std::string::npos &&
+             line.find("1 operator file(s)") != std::string::npos;
+    });
+    EXPECT_TRUE(listed);
+  }
   const auto second = run_case(text, "hydroelastic_flow_cache_second");
   io::ResultsFile a(first), b(second);
   for (const char* name : {"motion_heave", "motion_pitch", "modal_coordinate", "vertical_bending_moment"}) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -171,10 +172,15 @@ class HullRadiationRun final : public PreparedRun {
   }
 
   std::vector<std::string> check_report() const override {
-    return {
+    std::vector<std::string> lines = {
         "radiation (hull): the free-surface grid and its stability estimate c(alpha, F_h) sqrt(h_x/g) are "
         "built by `run` (and by `hydroflex mesh`, which writes the per-patch report); `run` computes the "
         "exact limit 2/sqrt(g lambda_max) before marching"};
+    if (!input_.rankine.settings.cache_directory.empty()) {
+      if (auto cache = flow_cache_check_line(input_.rankine, place_hull_flow(input_.rankine, false)))
+        lines.push_back(*cache);
+    }
+    return lines;
   }
 
  private:
@@ -354,6 +360,27 @@ void warn_unresolved_waves(const HullRankineInput& input, double waterline_lengt
       kind, unresolved.size(), omega.size(), *std::min_element(unresolved.begin(), unresolved.end()),
       kPanelsPerWave, panel, input.settings.free_surface.panels_per_length, omega_max,
       omega_max * omega_max * waterline_length / input.water.gravity);
+}
+
+std::optional<std::string> flow_cache_check_line(const HullRankineInput& input, const PlacedHullFlow& flow) {
+  const std::filesystem::path& directory = input.settings.cache_directory;
+  if (directory.empty()) return std::nullopt;
+  std::size_t files = 0;
+  double bytes = 0.0;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+    if (entry.path().extension() != ".operators") continue;
+    ++files;
+    bytes += static_cast<double>(entry.file_size(error));
+  }
+  const auto nb = static_cast<double>(flow.setup.body.size());
+  const auto nf = static_cast<double>(flow.setup.free_surface.size());
+  const double one_file = 8.0 * ((nb + nf) * (nb + nf) + nb * nf + nf * nf);
+  return fmt::format(
+      "flow cache {}: {} operator file(s), {:.3g} GB; a run of this mesh reads its own file when it is "
+      "there, "
+      "else forms it and writes about {:.3g} GB per parity group",
+      directory.string(), files, bytes / 1e9, one_file / 1e9);
 }
 
 HullRankineInput read_hull_rankine_input(io::CaseDocument& doc, io::CaseNode& root) {

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "hydroflex/cases/case_kind.hpp"
@@ -70,6 +71,12 @@ void apply_flow_forms(const PlacedHullFlow& flow, rankine::WaveRunOptions& optio
 
 /// `with_basis_flow` false: no basis flow even at speed (`hydroflex check`: grid and speed only).
 [[nodiscard]] PlacedHullFlow place_hull_flow(const HullRankineInput& input, bool with_basis_flow = true);
+
+/// `hydroflex check`'s line on the case's `cache_directory` (none when not set): the folder, the
+/// operator files already there and their size, and the size of one file of this mesh
+/// (rankine/flow_operator_cache.hpp).
+[[nodiscard]] std::optional<std::string> flow_cache_check_line(const HullRankineInput& input,
+                                                               const PlacedHullFlow& flow);
 
 /// At forward speed with τ = U|ω_e|/g < ¼ waves also travel ahead of the ship: a free surface that
 /// ends less than one such wavelength (2πg/ω_e², the longest of them) ahead of the bow reflects
