@@ -406,6 +406,14 @@ std::vector<BadInput> catalogue() {
                "not a regular file"});
 
   // --- radiation, diffraction, motions (the built-in hemisphere)
+  c.push_back(
+      {"cache_directory_is_a_file",
+       {{"cache_file", "not a folder\n"},
+        {"case.yaml",
+         "case: radiation\nhull: {wigley: {}}\ncondition: {draft: 0.05}\ncache_directory: cache_file\n"}},
+       check_case,
+       2,
+       "expected a folder (created when missing), found the file"});
   yaml("radiation_empty_frequencies", "case: radiation\n" + std::string(kHemisphere) + "frequencies: []\n",
        "frequencies: expected a list of at least 1 number(s), found 0");
   yaml("radiation_time_step_beyond_duration",

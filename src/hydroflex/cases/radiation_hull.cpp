@@ -422,7 +422,15 @@ HullRankineInput read_hull_rankine_input(io::CaseDocument& doc, io::CaseNode& ro
   if (speed && froude) {
     root.problem("froude_number", "give either `speed` (m/s) or `froude_number` (U/sqrt(gL)), not both");
   }
-  if (root.has("cache_directory")) s.cache_directory = root.path_value("cache_directory", "");
+  if (root.has("cache_directory")) {
+    s.cache_directory = root.path_value("cache_directory", "");
+    std::error_code error;
+    if (!s.cache_directory.empty() && std::filesystem::exists(s.cache_directory, error) &&
+        !std::filesystem::is_directory(s.cache_directory, error)) {
+      root.problem("cache_directory",
+                   "expected a folder (created when missing), found the file " + s.cache_directory.string());
+    }
+  }
   s.speed = speed.value_or(0.0);
   s.froude_number = froude.value_or(-1.0);
   s.basis_flow =
