@@ -4,13 +4,14 @@
 #include "hydroflex/core/cache_file.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "hydroflex/core/scratch_folder_fixture.hpp"
 
 namespace hydroflex::core {
 namespace {
@@ -19,19 +20,8 @@ namespace fs = std::filesystem;
 
 constexpr CacheMagic kMagic = {'H', 'F', 'X', 'T', 'E', 'S', 'T', '1'};
 
-/// A file in a folder of this process, removed when the test program ends.
-fs::path scratch(const std::string& name) {
-  struct RemovedAtExit {
-    fs::path root = fs::temp_directory_path() / ("hydroflex_cache_file_test_" + std::to_string(::getpid()));
-    ~RemovedAtExit() {
-      std::error_code error;
-      fs::remove_all(root, error);
-    }
-  };
-  static const RemovedAtExit scratch;
-  fs::create_directories(scratch.root);
-  return scratch.root / name;
-}
+/// A file in this process's scratch folder (removed when the test program ends).
+fs::path scratch(const std::string& name) { return scratch_folder("hydroflex_cache_file_test") / name; }
 
 void write_sample(const fs::path& file) {
   CacheFileWriter out(file, kMagic, "test");

@@ -5,7 +5,6 @@
 #include "hydroflex/rankine/flow_operator_cache.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "hydroflex/core/scratch_folder_fixture.hpp"
 #include "hydroflex/rankine/basis_flow.hpp"
 #include "hydroflex/rankine/free_surface_marcher.hpp"
 #include "hydroflex/rankine/half_hemisphere_fixture.hpp"
@@ -24,17 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A fresh folder under one per process, removed when the test program ends.
+/// A fresh folder in this process's scratch folder (removed when the test program ends).
 fs::path scratch_directory(const std::string& name) {
-  struct RemovedAtExit {
-    fs::path root = fs::temp_directory_path() / ("hydroflex_flow_cache_test_" + std::to_string(::getpid()));
-    ~RemovedAtExit() {
-      std::error_code error;
-      fs::remove_all(root, error);
-    }
-  };
-  static const RemovedAtExit scratch;
-  const fs::path dir = scratch.root / name;
+  const fs::path dir = core::scratch_folder("hydroflex_flow_cache_test") / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
