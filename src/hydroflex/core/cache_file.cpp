@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstring>
 #include <system_error>
 #include <vector>
@@ -39,7 +40,7 @@ void Fnv1a::add_double(double value) { add_word(word_of(value)); }
 
 CacheFileWriter::CacheFileWriter(std::filesystem::path file, const CacheMagic& magic, std::string what)
     : file_(std::move(file)), what_(std::move(what)) {
-  static int counter = 0;  // unique temporary names among writers of one process
+  static std::atomic<int> counter{0};  // unique temporary names among writers of one process
   temporary_ = file_.string() + fmt::format(".tmp.{}.{}", static_cast<long>(::getpid()), ++counter);
   std::error_code error;
   if (file_.has_parent_path()) std::filesystem::create_directories(file_.parent_path(), error);
