@@ -658,19 +658,11 @@ ParityGroupFlow::ParityGroupFlow(const std::vector<Panel>& body_quarter,
     marcher_options.filter_grid =
         StructuredGrid{options.filter_rings, options.filter_sectors, parity.y_plane, parity.x_plane, false};
   }
-  // The Dirichlet-to-Neumann matrix and its spectral radius: from the operator cache, or formed
-  // here and written to it with the LU (flow_operator_cache.hpp).
-  if (m.memory->from_cache()) {
-    marcher_options.dirichlet_to_neumann = m.memory->cached_dirichlet_to_neumann();
-    marcher_options.dirichlet_to_neumann_spectral_radius = m.memory->cached_spectral_radius();
-  } else if (m.memory->cache_key() != 0) {
-    marcher_options.dirichlet_to_neumann =
-        std::make_shared<const MatrixX>(m.memory->dirichlet_to_neumann_matrix());
-    marcher_options.dirichlet_to_neumann_spectral_radius =
-        dirichlet_to_neumann_spectral_radius(*marcher_options.dirichlet_to_neumann);
-    m.memory->store_in_cache(*marcher_options.dirichlet_to_neumann,
-                             marcher_options.dirichlet_to_neumann_spectral_radius);
-  }
+  // The Dirichlet-to-Neumann matrix and its spectral radius, from the operator cache or formed
+  // (and then cached).
+  const DirichletToNeumannOperator dtn = dirichlet_to_neumann_operator(*m.memory);
+  marcher_options.dirichlet_to_neumann = dtn.matrix;
+  marcher_options.dirichlet_to_neumann_spectral_radius = dtn.spectral_radius;
   m.marcher.emplace(*m.memory, marcher_options);
   {
     double x_min = 1e300, x_max = -1e300;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "hydroflex/rankine/basis_flow.hpp"
 #include "hydroflex/rankine/free_surface_marcher.hpp"
 #include "hydroflex/rankine/half_hemisphere_fixture.hpp"
+#include "hydroflex/rankine/radiation_solver.hpp"
 #include "hydroflex/rankine/ship_flow.hpp"
 
 namespace hydroflex::rankine {
@@ -53,6 +55,14 @@ int files_with(const fs::path& directory, const std::string& extension) {
   int count = 0;
   for (const auto& entry : fs::directory_iterator(directory)) count += entry.path().extension() == extension;
   return count;
+}
+
+/// The last write time of every file in `directory`, by name (a file read is not rewritten).
+std::map<std::string, fs::file_time_type> last_writes(const fs::path& directory) {
+  std::map<std::string, fs::file_time_type> times;
+  for (const auto& entry : fs::directory_iterator(directory))
+    times[entry.path().filename().string()] = entry.last_write_time();
+  return times;
 }
 
 void expect_bitwise(const MatrixX& a, const MatrixX& b, const char* what) {
@@ -115,6 +125,7 @@ TEST(FlowOperatorCache, AnotherMeshOrIntegrationOptionIsAMiss) {
   patterns.body_normal_patterns *= 2.0;
   const BoundaryProblem other_patterns(hull.body, hull.free_surface, kHalf, patterns);
   EXPECT_TRUE(other_patterns.from_cache());
+  // Exact: doubling every source term and right-hand side commutes with rounding (a power of two).
   EXPECT_EQ(other_patterns.solve_each_pattern().col(0), 2.0 * first.solve_each_pattern().col(0));
 }
 
@@ -175,13 +186,44 @@ TEST(FlowOperatorCache, AShipFlowReadFromTheCacheStepsAsTheOneThatWroteIt) {
   const auto writer = run(dir);
   EXPECT_EQ(files_with(dir, ".operators"), 1);
   EXPECT_EQ(files_with(dir, ".probe"), 1);
+  const auto written = last_writes(dir);
   const auto reader = run(dir);
-  EXPECT_EQ(files_with(dir, ".operators"), 1);
+  EXPECT_EQ(last_writes(dir), written);  // read, not formed and rewritten
   EXPECT_EQ(writer.second, plain.second);
   EXPECT_EQ(reader.second, plain.second);
   for (std::size_t k = 0; k < plain.first.size(); ++k) {
     expect_bitwise(writer.first[k], plain.first[k], "writer against no cache");
     expect_bitwise(reader.first[k], plain.first[k], "reader against no cache");
+  }
+}
+
+// The zero-speed impulse-response path (compute_radiation, `case: radiation` of a hull) shares the
+// cache: its memory problem is written once and read by the next run, whose coefficients are the
+// writer's bit for bit.
+TEST(FlowOperatorCache, ZeroSpeedRadiationReadsTheCacheAndGivesTheSameCoefficients) {
+  const fs::path dir = scratch_directory("radiation");
+  const HalfBody hull = half_hemisphere();
+  RadiationOptions options;
+  options.dofs = {RigidDof::heave, RigidDof::pitch};
+  options.fore_aft_symmetric = false;
+  options.time_step = 0.05;
+  options.duration = 3.0;
+  options.frequencies = {2.0, 3.0};
+  options.beach.start_radius = 4.0;
+  options.beach.end_radius = 6.0;
+  options.beach.strength = 2.0;
+  const RadiationResult plain = compute_radiation(hull.body, hull.free_surface, options);
+  options.boundary.cache_directory = dir;
+  const RadiationResult writer = compute_radiation(hull.body, hull.free_surface, options);
+  ASSERT_EQ(files_with(dir, ".operators"), 1);
+  const auto written = last_writes(dir);
+  const RadiationResult reader = compute_radiation(hull.body, hull.free_surface, options);
+  EXPECT_EQ(last_writes(dir), written);
+  EXPECT_EQ(reader.stable_time_step, plain.stable_time_step);
+  for (std::size_t w = 0; w < plain.added_mass.size(); ++w) {
+    expect_bitwise(writer.added_mass[w], plain.added_mass[w], "writer's added mass");
+    expect_bitwise(reader.added_mass[w], plain.added_mass[w], "reader's added mass");
+    expect_bitwise(reader.damping[w], plain.damping[w], "reader's damping");
   }
 }
 

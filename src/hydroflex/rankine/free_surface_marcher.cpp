@@ -226,6 +226,15 @@ void FreeSurfaceMarcher::form_normal_derivatives(
   }
 }
 
+DirichletToNeumannOperator dirichlet_to_neumann_operator(const BoundaryProblem& problem) {
+  if (problem.from_cache()) return {problem.cached_dirichlet_to_neumann(), problem.cached_spectral_radius()};
+  DirichletToNeumannOperator op;
+  op.matrix = std::make_shared<const MatrixX>(problem.dirichlet_to_neumann_matrix());
+  op.spectral_radius = dirichlet_to_neumann_spectral_radius(*op.matrix);
+  problem.store_in_cache(*op.matrix, op.spectral_radius);
+  return op;
+}
+
 std::uint64_t FreeSurfaceMarcher::probe_key(int steps) const {
   if (problem_->cache_key() == 0) return 0;
   core::Fnv1a hash;

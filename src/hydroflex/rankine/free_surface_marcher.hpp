@@ -182,4 +182,15 @@ class FreeSurfaceMarcher {
 [[nodiscard]] double dirichlet_to_neumann_spectral_radius(const BoundaryProblem& problem,
                                                           int iterations = 60);
 
+/// A problem's Dirichlet-to-Neumann matrix with its spectral radius, for the `dirichlet_to_neumann`
+/// options of the marchers that share it: read from the flow operator cache when the problem was
+/// (BoundaryProblem::from_cache), else formed here and, when the problem has a cache directory,
+/// written there with its LU (flow_operator_cache.hpp). The same bits either way as a marcher that
+/// forms its own.
+struct DirichletToNeumannOperator {
+  std::shared_ptr<const MatrixX> matrix;
+  double spectral_radius = 0.0;  ///< 1/m
+};
+[[nodiscard]] DirichletToNeumannOperator dirichlet_to_neumann_operator(const BoundaryProblem& problem);
+
 }  // namespace hydroflex::rankine

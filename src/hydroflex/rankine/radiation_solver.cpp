@@ -166,9 +166,11 @@ RadiationResult compute_radiation(const std::vector<Panel>& body_quarter,
                                               options.beach,     options.allow_unstable_time_step,
                                               std::nullopt,      options.filter_interval};
     marcher_options.beach_damping = options.beach_damping;
-    // One Dirichlet-to-Neumann matrix for every dof of the group.
-    marcher_options.dirichlet_to_neumann =
-        std::make_shared<const MatrixX>(memory.dirichlet_to_neumann_matrix());
+    // One Dirichlet-to-Neumann matrix for every dof of the group (from the operator cache or formed,
+    // and then cached).
+    const DirichletToNeumannOperator dtn = dirichlet_to_neumann_operator(memory);
+    marcher_options.dirichlet_to_neumann = dtn.matrix;
+    marcher_options.dirichlet_to_neumann_spectral_radius = dtn.spectral_radius;
     marcher_options.filter_patches = options.filter_patches;
     if (options.filter_rings > 0) {
       // Quarter grid: sector 0 borders the plane y = 0, the last sector the plane x = 0; half grid:
