@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -172,9 +173,11 @@ TEST(HydroelasticCase, ASecondRunOfTheMeshReadsTheFlowCacheAndGivesTheSameResult
                   "waves: {height: 0.002, period: 0.8, heading_deg: 180, ramp_periods: 0.25}\n");
   const auto first = run_case(text, "hydroelastic_flow_cache_first");
   int operators = 0, probes = 0;
+  std::map<std::string, std::filesystem::file_time_type> written;
   for (const auto& entry : std::filesystem::directory_iterator(cache)) {
     operators += entry.path().extension() == ".operators";
     probes += entry.path().extension() == ".probe";
+    written[entry.path().filename().string()] = entry.last_write_time();
   }
   EXPECT_EQ(operators, 1);
   EXPECT_EQ(probes, 1);
@@ -188,6 +191,8 @@ TEST(HydroelasticCase, ASecondRunOfTheMeshReadsTheFlowCacheAndGivesTheSameResult
     EXPECT_TRUE(listed);
   }
   const auto second = run_case(text, "hydroelastic_flow_cache_second");
+  for (const auto& entry : std::filesystem::directory_iterator(cache))  // read, not rewritten
+    EXPECT_EQ(entry.last_write_time(), written[entry.path().filename().string()]) << entry.path();
   io::ResultsFile a(first), b(second);
   for (const char* name : {"motion_heave", "motion_pitch", "modal_coordinate", "vertical_bending_moment"}) {
     const auto x = a.values(name), y = b.values(name);
@@ -797,9 +802,9 @@ TEST(HydroelasticCase, BeamModelBadInputNamesTheKey) {
 // part and the ring decays at nearly the structural rate; Tuck's form (`hull_advection: tuck`), whose b0 is
 // antisymmetric by construction, applied as formed decays alike: the dropped diagonal was discretisation
 // error. Bounds: the structural rate is 0.02 × f_dry/f_wet ≈ 0.014 of the wet mode, less what the free
-// surface and the coupling take or give at speed (a few 10⁻³: the two forms also differ in the memory flow's
-// hull term, so their rings need not agree closely; the measured rates are in docs/validation.md); `computed`
-// must be below half of the structural rate, the other two above 0.01.
+// surface and the coupling take or give at speed (the two forms also differ in the memory flow's hull term,
+// so their rings need not agree closely; docs/validation.md has the rates); `computed` must be below half of
+// the structural rate, the other two above 0.01, 70 % of it.
 TEST(HydroelasticCase, ElasticLocalDampingCorrectionIsConfirmedByTucksFormOnTheDtc) {
   std::ifstream in(std::filesystem::path(HYDROFLEX_SOURCE_DIR) /
                    "validation/dtc_table1/case_17_model_scale.yaml");
